@@ -248,6 +248,9 @@ def summarize(outcome) -> dict[str, Any]:
                "body_az_max_abs_m_s2": float(np.max(np.abs(data["body.az"]))),
                "body_ay_max_abs_m_s2": float(np.max(np.abs(data["body.ay"])))}
         comfort_out, lims = car_comfort(t, data, cp.window, cfg.comfort, cfg.checks)
+        final = outcome.final_vehicles[i] if i < len(outcome.final_vehicles) else {}
+        car["calculated"] = {k: v for k, v in final.items() if k != "contact_lost_latched"
+                             and isinstance(v, (int, float, bool))}
         car["comfort"] = comfort_out
         summary["checks"] += [{**c, "where": f"{cp.label} {c['where']}"} for c in lims]
         summary["checks"].append({"name": "wheel contact (no force <= 0)", "value": float(fz.min()), "limit": 0.0,

@@ -33,6 +33,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from . import sections
 from . import study as studymod
 from .study import THESIS_SPERLING_FACTOR, _f
 
@@ -1088,20 +1089,13 @@ def checks_table(cases: list[CaseData]) -> tuple[list[str], list[list[str]]]:
     return ["check (worst over positions and methods)", "limit", "source", "result", "worst value", "not passed in"], rows
 
 
-def write_report(folder: str | Path, embed: bool = False) -> dict[str, Path]:
-    """Write report.md, report.html and figures/*.png for a study folder."""
-    folder = Path(folder)
-    sj, cases, st = load_cases(folder)
-    rep = sj.get("report") or {}
-    t_from = float(rep.get("steady_state_from", 0.0))
-    panel_axis = rep.get("panel_axis")
-    figdir = folder / "figures"
-    figs: list[tuple[Path, str]] = []
-
-    def add(p: Path | None, caption: str):
-        if p is not None:
-            figs.append((p, caption))
-
+def load_case_section(ctx: "sections.Context") -> "sections.Section":
+    """The load-case study's section (thesis Section 6.4 and the comparison it allows)."""
+    cases, folder, t_from = ctx.cases, ctx.folder, ctx.t_from
+    panel_axis = ctx.report.get("panel_axis")
+    figdir = ctx.figdir
+    sec = sections.Section(title="Load cases (thesis Section 6.4, Figs. 6.9-6.11, Tables 6.4, 7.3)")
+    add = sec.figure
     add(fig_midspan(cases, "w_z", figdir / "midspan_heave.png", panel_axis),
         "Midspan heave (total, from the undeformed line) of every load case; grey: the car on the tunnel; band: the"
         " thesis' 0.26 ± 0.05 m. Columns: the two regular seas, each with the cases without waves (dashed).")
@@ -1113,7 +1107,7 @@ def write_report(folder: str | Path, embed: bool = False) -> dict[str, Path]:
     for v in speeds or [None]:
         members = [c for c in cases if v is None or c.speed == v]
         name = f"spectra_midspan_v{v:g}.png" if v else "spectra_midspan.png"
-        add(fig_spectra(members, figdir / name, t_from, f"V = {v:g} m/s" if v else st.name),
+        add(fig_spectra(members, figdir / name, t_from, f"V = {v:g} m/s" if v else ctx.study.name),
             f"Variance spectra (PSD) of the midspan accelerations{f' with the car at {v:g} m/s' if v else ''}:"
             " horizontal for every case, vertical split by sea state as in the thesis' Fig. 6.11; dotted: the wave"
             " frequencies, dashed: the first wet sway/heave frequency.")
@@ -1127,7 +1121,79 @@ def write_report(folder: str | Path, embed: bool = False) -> dict[str, Path]:
         " Table 7.3 (left); the ISO 2631-1 vomiting incidence (right).")
     add(fig_ranges(cases, figdir / "midspan_ranges.png"),
         "Midspan heave and sway ranges per load case against the thesis' values.")
+    sec.answers = answers(cases)
+    sec.comparison = comparison_rows(cases, t_from)
+    qual = qualitative_rows(cases, t_from)
+    if qual:
+        sec.tables.append(("The thesis' observations on Figs. 6.9-6.11", ["the thesis says", "this project", "verdict",
+                                                                           "why"], qual))
+    sec.findings = load_case_findings(cases)
+    return sec
 
+
+def load_case_findings(cases: list[CaseData]) -> dict[str, Any]:
+    """Key numbers of the load-case study for the suite report's answers."""
+    main = [c for c in cases if c.ok and c.lc and c.group != "variant"]
+    out: dict[str, Any] = {}
+    if not main:
+        return out
+    worst = max(main, key=lambda c: (c.row.get("W_quality_az_centre") or 0.0))
+    out["worst_ride_quality"] = {"case": worst.label, "value": worst.row.get("W_quality_az_centre")}
+    heave = max(main, key=lambda c: ((c.figures.get("midspan") or {}).get("w_z") or {}).get("steady_half_range") or 0)
+    out["largest_heave_oscillation"] = {"case": heave.label,
+                                        "value": ((heave.figures.get("midspan") or {}).get("w_z") or {})
+                                        .get("steady_half_range")}
+    out["all_checks_passed"] = all(not c.row.get("checks_failed") for c in main)
+    out["failed_checks"] = sorted({studymod.check_group(x.split(" at ")[0]) for c in main
+                                   for x in (c.row.get("checks_failed") or [])})
+    return out
+
+
+def build_study_section(folder: Path) -> tuple[dict[str, Any], list[CaseData], studymod.Study, "sections.Section",
+                                               float]:
+    """Read a study folder and build its section (the load-case one or the study's own)."""
+    sj, cases, st = load_cases(folder)
+    rep = sj.get("report") or {}
+    t_from = float(rep.get("steady_state_from", 0.0))
+    ctx = sections.Context(folder=folder, figdir=folder / "figures", cases=cases, study=st, report=rep,
+                           t_from=t_from)
+    build = sections.builder(rep.get("section", "load_cases"))
+    sec = load_case_section(ctx) if build is None else build(ctx)
+    return sj, cases, st, sec, t_from
+
+
+def _section_blocks(doc: Doc, sec: "sections.Section", folder: Path, level: int = 2) -> None:
+    """A section's answers, comparison rows, tables and figures (figure paths relative
+    to `folder`)."""
+    if sec.intro:
+        doc.p(sec.intro)
+    if sec.answers:
+        doc.h(level, "Answers")
+        for a in sec.answers:
+            doc.p(a)
+    if sec.comparison:
+        doc.h(level, "This project beside the thesis")
+        doc.p("Every number of the thesis this study can check, with the difference and its reason. 'Section', 'Table'"
+              " and 'Fig.' refer to shared/thesis.txt; docs/*.md are this project's model documents.")
+        doc.table(["quantity", "thesis", "this project", "difference", "explanation"], sec.comparison)
+    for title, header, rows in sec.tables:
+        doc.h(level + 1, title)
+        doc.table(header, rows)
+    if sec.figures:
+        doc.h(level, "Figures")
+        for p, cap in sec.figures:
+            doc.fig(_rel(p, folder), cap)
+
+
+def _rel(p: Path, folder: Path) -> str:
+    import os
+    return os.path.relpath(p, folder).replace("\\", "/")
+
+
+def write_report(folder: str | Path, embed: bool = False) -> dict[str, Path]:
+    """Write report.md, report.html and figures/*.png for a study folder."""
+    folder = Path(folder)
+    sj, cases, st, sec, t_from = build_study_section(folder)
     doc = Doc()
     n_ok = sum(c.ok for c in cases)
     failed = [c for c in cases if c.status == "failed"]
@@ -1136,10 +1202,11 @@ def write_report(folder: str | Path, embed: bool = False) -> dict[str, Path]:
     doc.p(f"{len(cases)} cases, {n_ok} finished, {len(failed)} failed, {len(cases) - n_ok - len(failed)} not run"
           f" (study state: {sj.get('state')}; last invocation {sj.get('updated')}, {_f(sj.get('wall_s'), '.1f')} s wall"
           f" with {sj.get('jobs')} worker(s)). Study definition: `{sj.get('definition')}`. Each case's results folder is"
-          " `cases/<case>/` (config.toml, summary.json, timeseries.csv/.mat, plots/). The key figures are in"
+          " `cases/<case>/` (config.toml, summary.json, timeseries.csv/.mat, profile.csv, plots/). The key figures are in"
           " `study.json` and `study.md`.")
     doc.p(f"Conventions: heave and sway are the tunnel's total displacements at the midspan monitor, from the"
-          f" undeformed line (the static heave included); ± values are half the range from t = {t_from:g} s on"
+          f" undeformed line (the static heave included) unless a figure says 'dynamic' (from the static equilibrium"
+          f" the run starts in); ± values are half the range from t = {t_from:g} s on"
           " (steady state); the Sperling indices are on Sperling's scale (cm/s², the scale of the limits) with the"
           f" thesis' m/s² values (100^0.3 = {THESIS_SPERLING_FACTOR:.3f} lower) beside them; comfort is evaluated over"
           " each car's crossing window.")
@@ -1147,24 +1214,17 @@ def write_report(folder: str | Path, embed: bool = False) -> dict[str, Path]:
         doc.h(2, "Failed cases")
         doc.ul([f"**{c.label}**: {(c.error or '').splitlines()[0][:400] if c.error else 'failed'}"
                 f" (full message: `cases/{c.label}/error.txt`)" for c in failed])
-    ans = answers(cases)
-    if ans:
-        doc.h(2, "Answers")
-        for a in ans:
-            doc.p(a)
-    comp = comparison_rows(cases, t_from)
-    if comp:
-        doc.h(2, "This project beside the thesis")
-        doc.p("Every number of the thesis this study can check, with the difference and its reason. 'Section', 'Table'"
-              " and 'Fig.' refer to shared/thesis.txt; docs/*.md are this project's model documents.")
-        doc.table(["quantity", "thesis", "this project", "difference", "explanation"], comp)
-        qual = qualitative_rows(cases, t_from)
-        if qual:
-            doc.h(3, "The thesis' observations on Figs. 6.9-6.11")
-            doc.table(["the thesis says", "this project", "verdict", "why"], qual)
-    doc.h(2, "Figures")
-    for p, cap in figs:
-        doc.fig(str(p.relative_to(folder)), cap)
+    _section_blocks(doc, sec, folder)
+    _case_tables(doc, cases, folder)
+    from .results import atomic_write
+
+    md = atomic_write(folder / "report.md", to_markdown(doc))
+    page = atomic_write(folder / "report.html", to_html(doc, f"Study report: {st.name}", folder, embed))
+    return {"md": md, "html": page, "figures": [p for p, _ in sec.figures]}
+
+
+def _case_tables(doc: Doc, cases: list[CaseData], folder: Path) -> None:
+    """The key figures of every case, the checks, and every case's own plots."""
     rows = [c.row for c in cases]
     doc.h(2, "Key figures per case")
     doc.h(3, "Tunnel at midspan")
@@ -1210,16 +1270,11 @@ def write_report(folder: str | Path, embed: bool = False) -> dict[str, Path]:
         d = Doc()
         plots = sorted((c.folder / "plots").glob("*.png")) if (c.folder / "plots").exists() else []
         for p in plots:
-            d.fig(str(p.relative_to(folder)), f"{c.label}: {p.stem}")
+            d.fig(_rel(p, folder), f"{c.label}: {p.stem}")
         if not plots:
             d.p("no plots" + (f" (the case {c.status})" if not c.ok else ""))
         doc.details(f"{c.label} ({lc_name(c.lc) if c.lc is not None else ('rigid track' if c.rigid else c.group or '-')},"
                     f" {_f(c.speed, 'g')} m/s): {c.status}", d)
-    from .results import atomic_write
-
-    md = atomic_write(folder / "report.md", to_markdown(doc))
-    page = atomic_write(folder / "report.html", to_html(doc, f"Study report: {st.name}", folder, embed))
-    return {"md": md, "html": page, "figures": [p for p, _ in figs]}
 
 
 def _comfort_cell(r: Mapping[str, Any]) -> str:

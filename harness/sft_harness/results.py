@@ -141,7 +141,7 @@ class RunFolder:
         labels = [cp.label for cp in outcome.plan.cars]
         if rec is not None and rec.n:
             self.write_timeseries(rec, labels)
-        self.write_profile(outcome.final_tunnel)
+        self.write_profile(outcome.final_tunnel, outcome.start_tunnel)
         atomic_write(self.path / "summary.json", _json(summary))
         if plots and rec is not None and rec.n > 1:
             from . import plots as plotting
@@ -167,11 +167,17 @@ class RunFolder:
             with open(tmp, "wb") as f:
                 savemat(f, mat, do_compression=True, long_field_names=True)
 
-    def write_profile(self, final: dict) -> None:
+    def write_profile(self, final: dict, start: dict | None = None) -> None:
+        """profile.csv: per station x, the final values and running extremes, and the
+        values at the start (``<q>_start``: the static shape, from which the dynamic
+        envelopes are measured)."""
         from .evaluate import profile_arrays
         prof = profile_arrays(final)
         if not prof:
             return
+        first = profile_arrays(start or {})
+        prof.update({f"{q}_start": v for q, v in first.items()
+                     if q != "x" and not q.endswith(("_min", "_max"))})
         n = max(a.size for a in prof.values())
         cols = {k: v for k, v in prof.items() if v.size == n}
         buf = io.StringIO()

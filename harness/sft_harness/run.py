@@ -314,6 +314,9 @@ class Outcome:
     plan: Plan
     recording: Recording | None
     final_tunnel: dict[str, Any] = field(default_factory=dict)
+    #: the tunnel's profile outputs right after initialization (the static shape the
+    #: dynamic envelopes are measured from)
+    start_tunnel: dict[str, Any] = field(default_factory=dict)
     final_vehicles: list[dict[str, Any]] = field(default_factory=list)
     wall_s: float = 0.0
     loop_s: float = 0.0
@@ -379,6 +382,8 @@ def execute(p: Plan, progress=None, profile: bool = False, tunnel_factory=None) 
                        n_steps=p.n_steps, record_every=p.record_every, coupling=p.config.run.coupling,
                        average=ports.VEHICLE_OUTPUT_NAMES)
             m.initialize(tunnel_start_values(p), [vehicle_start_values(p, cp) for cp in p.cars])
+            if tunnel_final_names:
+                out.start_tunnel = tunnel.read([n for n in tunnel_final_names if ports.parse_profile(n)])
             loop_start = time.perf_counter()
             try:
                 out.recording = m.run(progress=progress, profile=profile)
@@ -389,8 +394,11 @@ def execute(p: Plan, progress=None, profile: bool = False, tunnel_factory=None) 
                 out.final_tunnel = tunnel.read(tunnel_final_names)
             for v, cp in zip(vehicles, p.cars):
                 md = p.vehicle_mds[cp.vehicle]
-                flags = [x.name for x in md.modelVariables if x.name == "contact_lost_latched"]
-                out.final_vehicles.append(v.read(flags) if flags else {})
+                # the latched contact flag and the vehicle's calculated parameters (natural
+                # frequencies, damping ratios: the report sets them beside the thesis' tables)
+                names = [x.name for x in md.modelVariables if x.name == "contact_lost_latched"
+                         or (x.causality == "calculatedParameter" and x.type in ("Real", "Integer", "Boolean"))]
+                out.final_vehicles.append(v.read(names) if names else {})
         except MasterError as e:
             out.recording, out.error, out.failed_at = e.recording, str(e), e.t
         except FmiCallError as e:

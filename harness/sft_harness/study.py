@@ -77,7 +77,7 @@ DEFAULT_STUDY = "load_cases"
 #: The thesis' Sperling values are computed in m/s^2 instead of cm/s^2: 100^0.3 lower.
 THESIS_SPERLING_FACTOR = 100.0 ** 0.3
 #: Version of :func:`case_figures`; cached figures (case.json) of another version are recomputed.
-FIGURES_VERSION = 2
+FIGURES_VERSION = 3
 
 
 class StudyError(ValueError):
@@ -221,7 +221,7 @@ class Study:
 _TOP_KEYS = {"name", "description", "base", "label", "group", "set", "axes", "cases", "config", "report", "plots"}
 _CASE_KEYS = {"base", "label", "group", "set", "axes", "config"}
 _AXIS_KEYS = {"values", "key", "keys", "labels"}
-_REPORT_KEYS = {"steady_state_from", "panel_axis", "thesis"}
+_REPORT_KEYS = {"steady_state_from", "panel_axis", "thesis", "section", "names", "options"}
 _SAFE = re.compile(r"[^A-Za-z0-9._+-]+")
 
 
@@ -396,6 +396,11 @@ def parse_study(data: Mapping[str, Any], path: Path | None = None, text: str = "
                          " (put every axis in label)")
     report = dict(data.get("report") or {})
     _check_keys(report, _REPORT_KEYS, f"{where} [report]")
+    from .sections import MODULES
+    sec = report.get("section", "load_cases")
+    if sec != "load_cases" and sec not in MODULES:
+        raise StudyError(f"{where} [report] section = {sec!r}: not a known section{cfgmod.nearest(str(sec), list(MODULES))}"
+                         f" (known: load_cases, {', '.join(sorted(MODULES))})")
     plots = data.get("plots", True)
     if not isinstance(plots, bool):
         raise StudyError(f"{where} plots: true or false")
@@ -599,9 +604,39 @@ def case_figures(folder: Path, steady_state_from: float = 0.0) -> dict[str, Any]
                                  "steady_min": float(ss.min()), "steady_max": float(ss.max()),
                                  "steady_half_range": float((ss.max() - ss.min()) / 2),
                                  "steady_mean": float(ss.mean()),
-                                 "dynamic_max_abs": float(np.max(np.abs(y - y[0])))}
+                                 "dynamic_max_abs": float(np.max(np.abs(y - y[0]))),
+                                 "t_dynamic_max": float(t[int(np.argmax(np.abs(y - y[0])))])}
         out["midspan"]["monitor"] = k
         out["midspan"]["steady_state_from_s"] = steady_state_from
+    out["profile"] = profile_figures(folder)
+    return out
+
+
+def profile_figures(folder: Path) -> dict[str, Any]:
+    """The envelopes along the tunnel (profile.csv): per quantity the largest change from
+    the static shape over the run and where, and the largest total value."""
+    import numpy as np
+
+    p = folder / "profile.csv"
+    if not p.exists():
+        return {}
+    try:
+        with open(p) as f:
+            cols = f.readline().strip().split(",")
+        data = np.loadtxt(p, delimiter=",", skiprows=1, ndmin=2)
+    except (OSError, ValueError) as e:
+        return {"error": f"{type(e).__name__}: {e}"}
+    col = {n: data[:, i] for i, n in enumerate(cols)}
+    out: dict[str, Any] = {}
+    for q in ("w_y", "w_z", "phi", "M_y", "M_z"):
+        if f"{q}_max" not in col or "x" not in col:
+            continue
+        base = col.get(f"{q}_start", np.zeros_like(col["x"]))
+        dyn = np.maximum(np.abs(col[f"{q}_max"] - base), np.abs(col[f"{q}_min"] - base))
+        i = int(np.argmax(dyn))
+        out[q] = {"dynamic_max_abs": float(dyn[i]), "x_dynamic_max": float(col["x"][i]),
+                  "max_abs": float(np.max(np.maximum(np.abs(col[f"{q}_max"]), np.abs(col[f"{q}_min"])))),
+                  "has_start": f"{q}_start" in col}
     return out
 
 

@@ -1,0 +1,83 @@
+"""The report sections of the thesis' studies, one module per study kind.
+
+A study names its section in its ``[report]`` table (``section = "critical_speed"``);
+:func:`sft_harness.report.write_report` then calls that module's ``build(ctx)``, which
+returns a :class:`Section`: the study's figures, its tables, its rows of the comparison
+with the thesis (each difference explained) and what it answers. The suite report
+(every study's folder under one results folder, :func:`sft_harness.report.write_suite_report`)
+puts all sections and all comparison rows together.
+
+The load-case study (``section = "load_cases"``, the default) is built by
+:mod:`sft_harness.report` itself; the helpers every section shares (key figures of a
+case by path, channels, sweep / time / spectrum / envelope figures) are in
+:mod:`sft_harness.sections.common`.
+"""
+
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+#: section name -> module under sft_harness.sections (imported when a report needs it)
+MODULES = {
+    "vehicle_models": "vehicle_models",
+    "critical_speed": "critical_speed",
+    "train": "train",
+    "inclination": "inclination",
+    "irregularity": "irregularity",
+    "damping": "damping",
+    "serviceability": "serviceability",
+    "seeds": "beyond",
+    "oblique": "beyond",
+    "two_way": "beyond",
+    "full_length": "beyond",
+}
+
+
+@dataclass
+class Context:
+    """What a section builder gets: the study folder, where to put figures, the cases."""
+
+    folder: Path
+    figdir: Path
+    cases: list[Any]              # sft_harness.report.CaseData, in the study's order
+    study: Any                    # sft_harness.study.Study
+    report: dict[str, Any]        # the study's [report] table
+    t_from: float = 0.0           # steady state from (s)
+
+    @property
+    def ok(self) -> list[Any]:
+        return [c for c in self.cases if c.ok]
+
+
+@dataclass
+class Section:
+    """A study's part of the report."""
+
+    title: str
+    intro: str = ""
+    figures: list[tuple[Path, str]] = field(default_factory=list)        # (PNG, caption)
+    tables: list[tuple[str, list[str], list[list[str]]]] = field(default_factory=list)  # (title, header, rows)
+    #: rows of the comparison with the thesis: [quantity, thesis, this project, difference, explanation]
+    comparison: list[list[str]] = field(default_factory=list)
+    answers: list[str] = field(default_factory=list)                      # paragraphs
+    #: key numbers by name, for the suite report's answers (JSON-able)
+    findings: dict[str, Any] = field(default_factory=dict)
+
+    def figure(self, path: Path | None, caption: str) -> None:
+        if path is not None:
+            self.figures.append((path, caption))
+
+
+def builder(name: str) -> Callable[[Context], Section] | None:
+    """The ``build`` function of a section, or None for the load-case report."""
+    if name in ("", "load_cases"):
+        return None
+    if name not in MODULES:
+        from ..config import nearest
+        raise ValueError(f"[report] section = {name!r} is not a known section{nearest(name, list(MODULES))}"
+                         f" (known: load_cases, {', '.join(sorted(MODULES))})")
+    mod = importlib.import_module(f"{__name__}.{MODULES[name]}")
+    return getattr(mod, "build_" + name, None) or mod.build
