@@ -213,12 +213,15 @@ class Study:
     report: dict[str, Any] = field(default_factory=dict)
     plots: bool = True
     text: str = ""
+    reduced_spec: dict[str, Any] | None = None
 
     def case(self, label: str) -> Case:
         return next(c for c in self.cases if c.label == label)
 
 
-_TOP_KEYS = {"name", "description", "base", "label", "group", "set", "axes", "cases", "config", "report", "plots"}
+_TOP_KEYS = {"name", "description", "base", "label", "group", "set", "axes", "cases", "config", "report", "plots",
+             "reduced"}
+_REDUCED_KEYS = {"cases", "set"}
 _CASE_KEYS = {"base", "label", "group", "set", "axes", "config"}
 _AXIS_KEYS = {"values", "key", "keys", "labels"}
 _REPORT_KEYS = {"steady_state_from", "panel_axis", "thesis", "section", "names", "options"}
@@ -404,8 +407,51 @@ def parse_study(data: Mapping[str, Any], path: Path | None = None, text: str = "
     plots = data.get("plots", True)
     if not isinstance(plots, bool):
         raise StudyError(f"{where} plots: true or false")
-    return Study(name=str(name), description=str(data.get("description", "")), path=path, cases=cases,
-                 axes=axes, report=report, plots=plots, text=text)
+    st = Study(name=str(name), description=str(data.get("description", "")), path=path, cases=cases,
+               axes=axes, report=report, plots=plots, text=text)
+    st.reduced_spec = _reduced_spec(data.get("reduced"), st, where)
+    return st
+
+
+def _reduced_spec(table: Any, st: Study, where: str) -> dict[str, Any] | None:
+    """The study's [reduced] table: the few cases (labels or fnmatch patterns) and the
+    settings (short records) of the version CI runs to check the machinery."""
+    if table is None:
+        return None
+    if not isinstance(table, Mapping):
+        raise StudyError(f"{where} [reduced]: must be a table with cases = [...] and set = {{...}}")
+    _check_keys(table, _REDUCED_KEYS, f"{where} [reduced]")
+    pats = table.get("cases", ["*"])
+    if not isinstance(pats, list) or not all(isinstance(x, str) for x in pats):
+        raise StudyError(f"{where} [reduced] cases: a list of case labels or patterns such as \"v100-*\"")
+    from fnmatch import fnmatchcase
+    for pat in pats:
+        if not any(fnmatchcase(c.label, pat) for c in st.cases):
+            raise StudyError(f"{where} [reduced] cases: {pat!r} matches no case"
+                             f"{cfgmod.nearest(pat, [c.label for c in st.cases])}")
+    sets = table.get("set") or {}
+    if not isinstance(sets, Mapping):
+        raise StudyError(f"{where} [reduced] set: must be a table of \"path\" = value")
+    for p_ in sets:
+        parse_path(p_)
+    return {"cases": list(pats), "set": dict(sets)}
+
+
+def reduced(st: Study) -> Study:
+    """The study's reduced version ([reduced]: few cases, short records), named
+    ``<name>-reduced``; a study without [reduced] is its own reduced version."""
+    from fnmatch import fnmatchcase
+
+    spec = getattr(st, "reduced_spec", None)
+    if not spec:
+        return st
+    keep = [copy.deepcopy(c) for c in st.cases if any(fnmatchcase(c.label, p) for p in spec["cases"])]
+    for c in keep:
+        c.sets = {**c.sets, **spec["set"]}
+        c.study = st.name + "-reduced"
+    out = Study(name=st.name + "-reduced", description=st.description + " (reduced: few cases, short records)",
+                path=st.path, cases=keep, axes=st.axes, report=st.report, plots=False, text=st.text)
+    return out
 
 
 def load_study(source: str | Path) -> Study:
@@ -1083,6 +1129,8 @@ def _cmd_run(a: argparse.Namespace) -> int:
     except (StudyError, ConfigError) as e:
         print(f"study run: {e}", file=sys.stderr)
         return 2
+    if a.reduced:
+        st = reduced(st)
     out = a.out or _default_out(st)
     print(f"study {st.name}: {len(st.cases)} cases into {out} with {a.jobs or os.cpu_count()} worker(s)",
           file=sys.stderr)
@@ -1162,6 +1210,9 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--no-report", action="store_true", help="do not write report.md / report.html")
     r.add_argument("--embed", action="store_true", help="embed the figures in report.html (base64)")
     r.add_argument("--quiet", "-q", action="store_true", help="no progress bar")
+    r.add_argument("--reduced", action="store_true",
+                   help="the study's reduced version (its [reduced] table: few cases, short records; what CI runs)"
+                        " into results/<name>-reduced")
     r.set_defaults(func=_cmd_run)
     g = sub.add_parser("report", help="write report.md and report.html for a study folder",
                        description="Write report.md and report.html (figures in <folder>/figures/) for a study"
