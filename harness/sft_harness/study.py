@@ -733,7 +733,7 @@ def run_case(task: Mapping[str, Any]) -> dict[str, Any]:
     with warnings.catch_warnings(record=True) as w:
         warnings.simplefilter("always")
         try:
-            cfg = case.config()
+            cfg = task["config"] if task.get("config") is not None else case.config()
         except (ConfigError, StudyError) as e:
             folder.mkdir(parents=True, exist_ok=True)
             results.RunFolder(folder).write_error(e, stage="configuration")
@@ -827,12 +827,49 @@ def _write_study_json(out: Path, study: Study, records: dict, state: str, starte
 
 def run_study(study: Study | str | Path, out: str | Path | None = None, *, jobs: int | None = None,
               progress: bool = True, force: bool = False, plots: bool | None = None,
-              report: bool = False, log=None) -> StudyResult:
+              report: bool = False, log=None, scheduler: str | None = None) -> StudyResult:
     """Run every case of a study that has not finished with the same configuration;
-    returns the records (status, error, key figures, wall time) by label."""
+    returns the records (status, error, key figures, wall time) by label.
+
+    The cases run in a local process pool of `jobs` workers, or, given the `scheduler`
+    address of a dask.distributed cluster (``tcp://host:8786``), on its workers
+    (:mod:`sft_harness.cluster`); the bookkeeping is the same."""
+    say = log or (lambda msg: print(msg, file=sys.stderr))
+    st = study if isinstance(study, Study) else load_study(study)
+    backend = _backend(scheduler, jobs, say)  # connects first: a scheduler that cannot be used changes nothing
+    try:
+        return _run_study(st, out, backend, progress=progress, force=force, plots=plots, report=report, say=say)
+    finally:
+        backend.close()
+
+
+class _LocalPool:
+    """The default backend: a process pool of `jobs` workers on this machine (:func:`_execute`)."""
+
+    def __init__(self, jobs: int | None):
+        self.workers = max(1, int(jobs or os.cpu_count() or 1))
+
+    def run(self, todo: list[tuple[Case, dict]], finished, write) -> None:
+        _execute(todo, min(self.workers, len(todo)), finished, write)
+
+    def close(self) -> None:
+        pass
+
+
+def _backend(scheduler: str | None, jobs: int | None, say):
+    """What runs the cases: ``.workers`` (how many at once), ``.run(todo, finished,
+    write)`` (calls ``finished(record)`` as each case ends, its folder written) and
+    ``.close()``."""
+    if scheduler is None:
+        return _LocalPool(jobs)
+    from .cluster import DaskBackend
+    return DaskBackend(scheduler, log=say)
+
+
+def _run_study(st: Study, out: str | Path | None, backend, *, progress: bool, force: bool, plots: bool | None,
+               report: bool, say) -> StudyResult:
     from .results import atomic_write
 
-    st = study if isinstance(study, Study) else load_study(study)
     out = Path(out) if out is not None else _default_out(st)
     out.mkdir(parents=True, exist_ok=True)
     (out / "cases").mkdir(exist_ok=True)
@@ -840,10 +877,9 @@ def run_study(study: Study | str | Path, out: str | Path | None = None, *, jobs:
         atomic_write(out / "study.toml", st.text)
     plots = st.plots if plots is None else plots
     ss_from = float(st.report.get("steady_state_from", 0.0))
-    jobs = max(1, int(jobs or os.cpu_count() or 1))
+    jobs = backend.workers
     started = _dt.datetime.now().isoformat(timespec="seconds")
     t_start = time.perf_counter()
-    say = log or (lambda msg: print(msg, file=sys.stderr))
 
     records: dict[str, dict[str, Any]] = {}
     todo: list[tuple[Case, dict]] = []
@@ -867,7 +903,7 @@ def run_study(study: Study | str | Path, out: str | Path | None = None, *, jobs:
                                 "figures": figures, "wall_s": cached.get("wall_s")}
             continue
         todo.append((c, {"case": c.__dict__.copy(), "folder": str(folder), "plots": plots,
-                         "steady_state_from": ss_from, "fingerprint": fp}))
+                         "steady_state_from": ss_from, "fingerprint": fp, "resolved": resolved}))
     _write_study_json(out, st, records, "running", started, 0.0, jobs)
     if records:
         say(f"study {st.name}: {len(records)} of {len(st.cases)} cases already finished with the same"
@@ -901,7 +937,7 @@ def run_study(study: Study | str | Path, out: str | Path | None = None, *, jobs:
         import scipy.io  # noqa: F401
     try:
         if todo:
-            _execute(todo, min(jobs, len(todo)), finished, write)
+            backend.run(todo, finished, write)
     except KeyboardInterrupt:
         interrupted = True
         write(f"study {st.name}: interrupted; {len(records)} cases finished and kept."
@@ -1114,6 +1150,8 @@ examples:
   python -m sft_harness.study run load_cases --jobs 2 --out results/lc
   python -m sft_harness.study run smoke --out /tmp/smoke      the tiny CI study (2 cases, short)
   python -m sft_harness.study run my-study.toml               a study file of your own
+  python -m sft_harness.study run load_cases --scheduler tcp://10.0.0.5:8786
+                                                             on the workers of a dask cluster
   python -m sft_harness.study report results/load_cases       (re)write report.md and report.html
   python -m sft_harness.study show load_cases                 list the cases without running them
   python -m sft_harness.study list                            the shipped studies
@@ -1132,10 +1170,18 @@ def _cmd_run(a: argparse.Namespace) -> int:
     if a.reduced:
         st = reduced(st)
     out = a.out or _default_out(st)
-    print(f"study {st.name}: {len(st.cases)} cases into {out} with {a.jobs or os.cpu_count()} worker(s)",
-          file=sys.stderr)
-    res = run_study(st, out, jobs=a.jobs, progress=not a.quiet, force=a.force,
-                    plots=False if a.no_plots else None, report=False)
+    if a.scheduler and a.jobs:
+        print("study run: --jobs is for the local process pool; on a dask cluster (--scheduler) the cases"
+              " run on every thread of its workers", file=sys.stderr)
+        return 2
+    where = f"on the dask cluster at {a.scheduler}" if a.scheduler else f"with {a.jobs or os.cpu_count()} worker(s)"
+    print(f"study {st.name}: {len(st.cases)} cases into {out} {where}", file=sys.stderr)
+    try:
+        res = run_study(st, out, jobs=a.jobs, progress=not a.quiet, force=a.force,
+                        plots=False if a.no_plots else None, report=False, scheduler=a.scheduler)
+    except StudyError as e:  # cluster.ClusterError: the scheduler cannot be reached or used
+        print(f"study run: {e}", file=sys.stderr)
+        return 2
     print(f"study {st.name}: {len(res.ran)} run, {len(res.skipped)} kept, {len(res.failed)} failed"
           f" in {res.wall_s:.1f} s; summary {res.out / 'study.md'}")
     for k in res.failed:
@@ -1210,6 +1256,9 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--no-report", action="store_true", help="do not write report.md / report.html")
     r.add_argument("--embed", action="store_true", help="embed the figures in report.html (base64)")
     r.add_argument("--quiet", "-q", action="store_true", help="no progress bar")
+    r.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                   help="run the cases on a dask.distributed cluster: its scheduler's address, e.g."
+                        " tcp://10.0.0.5:8786 (the workers need sft-harness installed; docs/studies.md)")
     r.add_argument("--reduced", action="store_true",
                    help="the study's reduced version (its [reduced] table: few cases, short records; what CI runs)"
                         " into results/<name>-reduced")
