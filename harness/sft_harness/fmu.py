@@ -107,7 +107,7 @@ class Slave:
         for t, (vrs, names) in self._by_type(values).items():
             vals = [values[n] for n in names]
             if t == "String":
-                vals = [str(x).encode() for x in vals]
+                vals = [str(x) for x in vals]  # fmpy's setString encodes to UTF-8 itself
             self.call(f"set{t}", vrs, vals)
 
     def read(self, names) -> dict[str, object]:
