@@ -18,7 +18,6 @@ arithmetic.
 from __future__ import annotations
 
 import math
-import re
 import zipfile
 from dataclasses import dataclass
 from typing import Callable
@@ -100,17 +99,19 @@ log_output_level(CosimLogLevel.ERROR)
 
 @pytest.fixture(scope="module")
 def libcosim_fmu(fmu, fmu_path, variables, tmp_path_factory):
+    """The Integer copy of the FMU (sft_harness.ssp.integer_enumerations_copy, which
+    the SSP tools of the harness use too)."""
+    from sft_harness.ssp import integer_enumerations_copy
+
     enums = variables.of_type("Enumeration")
     out = tmp_path_factory.mktemp(f"libcosim-{fmu.name}") / f"{fmu.name}.fmu"
-    with zipfile.ZipFile(fmu_path) as zi, zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as zo:
-        for info in zi.infolist():
-            data = zi.read(info.filename)
-            if info.filename == "modelDescription.xml":
-                text, count = re.subn(r'<Enumeration declaredType="[^"]*" start="([^"]*)"\s*/>',
-                                      r'<Integer start="\1"/>', data.decode())
-                assert count == len(enums) > 0, f"expected the {len(enums)} Enumerations {enums}, replaced {count}"
-                data = text.encode()
-            zo.writestr(info, data)
+    count = integer_enumerations_copy(fmu_path, out)
+    assert count == len(enums) > 0, f"expected the {len(enums)} Enumerations {enums}, replaced {count}"
+    with zipfile.ZipFile(fmu_path) as zi, zipfile.ZipFile(out) as zo:
+        assert zi.namelist() == zo.namelist()
+        for name in zi.namelist():
+            if name != "modelDescription.xml":
+                assert zi.read(name) == zo.read(name), name
     return out
 
 

@@ -20,6 +20,7 @@ examples:
   sft study run smoke --jobs 2          a two-case study (quick check of the machinery)
   sft report results/load_cases         (re)write a study's report.md and report.html
   sft package                           build and package dist/SftTrainCar.fmu and dist/SftTunnel.fmu
+  sft export-ssp lc8 lc8.ssp            the configured system as an SSP 1.0 package (docs/interop.md)
 """
 
 RUN_EXAMPLES = """
@@ -133,6 +134,31 @@ def _package(a: argparse.Namespace) -> int:
     return packaging.main(a.models + (["--no-build"] if a.no_build else []))
 
 
+def _export_ssp(a: argparse.Namespace) -> int:
+    from . import ssp
+    from .config import ConfigError
+    from .ports import PortContractError
+
+    try:
+        system = ssp.system_of(a.config)
+        path = ssp.write_ssp(system, a.out, integer_enumerations=a.integer_enumerations)
+        problems = ssp.validate_ssp(path)
+    except (ConfigError, PortContractError, ssp.SspError) as e:
+        print(f"sft export-ssp: {e}", file=sys.stderr)
+        return 2
+    if problems:
+        print(f"sft export-ssp: {path} does not validate against SSP 1.0:", file=sys.stderr)
+        for p in problems:
+            print(f"  {p}", file=sys.stderr)
+        return 1
+    print(f"wrote {path}: {len(system.components)} components ({', '.join(c.name for c in system.components)}),"
+          f" {len(system.connections)} connections, step {system.step:g} s, {system.t0:g} to {system.stop:g} s;"
+          " valid SSP 1.0")
+    for n in system.notes:
+        print(f"  note: {n}")
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     fmt = argparse.RawDescriptionHelpFormatter
     p = argparse.ArgumentParser(prog="sft", description="Co-simulation of a submerged floating tunnel and its trains.",
@@ -197,6 +223,23 @@ def parser() -> argparse.ArgumentParser:
                         formatter_class=fmt, add_help=False)
     rp.add_argument("args", nargs=argparse.REMAINDER, help="DIR [--embed]")
     rp.set_defaults(func=_report)
+
+    x = sub.add_parser("export-ssp", help="write the configured system as an SSP 1.0 package",
+                       description="Write what `sft run CONFIG` couples as an SSP 1.0 package for other"
+                                   " co-simulation tools: SystemStructure.ssd (the tunnel, every car, every"
+                                   " wheel-contact connection, with units), the FMUs and their OSP interface"
+                                   " descriptions under resources/, and each component's start values as a"
+                                   " .ssv parameter set. The package is checked against the SSP 1.0 schemas."
+                                   " docs/interop.md says how to run it elsewhere.",
+                       epilog="examples:\n  sft export-ssp lc8 lc8.ssp\n  sft export-ssp my.toml my.ssp"
+                              " --integer-enumerations   # for libcosim 0.0.6 / ecos 0.7",
+                       formatter_class=fmt)
+    x.add_argument("config", help="a TOML file, or a preset name (see `sft presets`)")
+    x.add_argument("out", type=Path, help="the .ssp file to write")
+    x.add_argument("--integer-enumerations", action="store_true",
+                   help="ship FMU copies whose modelDescription declares each Enumeration as an Integer"
+                        " (libcosim 0.0.6 and ecos 0.7 ignore Enumeration variables; the binaries are the same)")
+    x.set_defaults(func=_export_ssp)
 
     g = sub.add_parser("package", help="build the FMUs and write dist/*.fmu",
                        epilog="examples:\n  sft package\n  sft package SftTrainCar --no-build", formatter_class=fmt)

@@ -11,7 +11,9 @@ Each archive holds ``modelDescription.xml`` (copied from ``modelDescription/``),
 variable list, generated from the XML) and ``resources/`` (the files under
 ``src/<crate>/resources`` if any). Entries are written with forward slashes,
 in a stable order and with a fixed timestamp, so the same inputs give the
-same archive.
+same archive. Beside each archive goes ``<modelIdentifier>_OspModelDescription.xml``
+(from ``modelDescription/``): its OSP interface description, where OSP tools
+(libcosim) look for it.
 """
 
 from __future__ import annotations
@@ -123,6 +125,9 @@ def package(model: str, out_dir: Path) -> Path:
             info.compress_type = zipfile.ZIP_STORED if name.endswith("/") else zipfile.ZIP_DEFLATED
             z.writestr(info, entries[name])
     tmp.replace(target)
+    osp = ROOT / "modelDescription" / f"{model}_OspModelDescription.xml"
+    if osp.exists():
+        (out_dir / osp.name).write_bytes(osp.read_bytes())
     return target
 
 
