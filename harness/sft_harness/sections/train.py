@@ -575,6 +575,6 @@ def build(ctx: Context) -> Section:
                     "car_spread_ride_quality": {f"{v:g}": (trends.get((v, "W_quality_az_centre")) or {}).get("spread")
                                                 for v, _, _ in prs},
                     "envelope_max_diff": {f"{v:g}-{q}": e["max_diff_rel"] for (v, q), e in env.items()},
-                    "Mz_central_min_side_rel_mean": {f"{v:g}": (env.get((v, "M_z")) or {}).get("min_central_rel_mean")
-                                                     for v, _, _ in prs}}
+                    "Mz_central_sagging_increase_mean_Nm": {f"{v:g}": (env.get((v, "M_z")) or {}).get("min_central_abs_mean")
+                                                            for v, _, _ in prs}}
     return sec
