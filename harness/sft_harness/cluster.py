@@ -237,6 +237,7 @@ def _replace(target: Path, new: Path) -> None:
     after, so `target` is at any time the old whole folder or the new whole one (absent
     only if this process dies between the two renames: the case then runs again)."""
     old = new.with_name(new.name + ".old")
+    target.parent.mkdir(parents=True, exist_ok=True)
     if target.exists():
         os.replace(target, old)
     os.replace(new, target)
