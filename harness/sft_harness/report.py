@@ -1149,17 +1149,25 @@ def load_case_findings(cases: list[CaseData]) -> dict[str, Any]:
     return out
 
 
-def build_study_section(folder: Path) -> tuple[dict[str, Any], list[CaseData], studymod.Study, "sections.Section",
-                                               float]:
-    """Read a study folder and build its section (the load-case one or the study's own)."""
+def section_names(rep: Mapping[str, Any]) -> list[str]:
+    """The sections a study's [report] names (``section = "x"`` or ``["x", "y"]``)."""
+    names = rep.get("section", "load_cases")
+    return [names] if isinstance(names, str) else list(names)
+
+
+def build_study_sections(folder: Path) -> tuple[dict[str, Any], list[CaseData], studymod.Study,
+                                                list["sections.Section"], float]:
+    """Read a study folder and build its sections (the load-case one and/or the study's own)."""
     sj, cases, st = load_cases(folder)
     rep = sj.get("report") or {}
     t_from = float(rep.get("steady_state_from", 0.0))
     ctx = sections.Context(folder=folder, figdir=folder / "figures", cases=cases, study=st, report=rep,
                            t_from=t_from)
-    build = sections.builder(rep.get("section", "load_cases"))
-    sec = load_case_section(ctx) if build is None else build(ctx)
-    return sj, cases, st, sec, t_from
+    out = []
+    for name in section_names(rep):
+        build = sections.builder(name)
+        out.append(load_case_section(ctx) if build is None else build(ctx))
+    return sj, cases, st, out, t_from
 
 
 def _section_blocks(doc: Doc, sec: "sections.Section", folder: Path, level: int = 2) -> None:
@@ -1193,7 +1201,7 @@ def _rel(p: Path, folder: Path) -> str:
 def write_report(folder: str | Path, embed: bool = False) -> dict[str, Path]:
     """Write report.md, report.html and figures/*.png for a study folder."""
     folder = Path(folder)
-    sj, cases, st, sec, t_from = build_study_section(folder)
+    sj, cases, st, secs, t_from = build_study_sections(folder)
     doc = Doc()
     n_ok = sum(c.ok for c in cases)
     failed = [c for c in cases if c.status == "failed"]
@@ -1214,13 +1222,16 @@ def write_report(folder: str | Path, embed: bool = False) -> dict[str, Path]:
         doc.h(2, "Failed cases")
         doc.ul([f"**{c.label}**: {(c.error or '').splitlines()[0][:400] if c.error else 'failed'}"
                 f" (full message: `cases/{c.label}/error.txt`)" for c in failed])
-    _section_blocks(doc, sec, folder)
+    for sec in secs:
+        if len(secs) > 1:
+            doc.h(2, sec.title)
+        _section_blocks(doc, sec, folder, level=3 if len(secs) > 1 else 2)
     _case_tables(doc, cases, folder)
     from .results import atomic_write
 
     md = atomic_write(folder / "report.md", to_markdown(doc))
     page = atomic_write(folder / "report.html", to_html(doc, f"Study report: {st.name}", folder, embed))
-    return {"md": md, "html": page, "figures": [p for p, _ in sec.figures]}
+    return {"md": md, "html": page, "figures": [p for sec in secs for p, _ in sec.figures]}
 
 
 def _case_tables(doc: Doc, cases: list[CaseData], folder: Path) -> None:
@@ -1299,3 +1310,155 @@ def main(argv: list[str] | None = None) -> int:
 
 if __name__ == "__main__":
     raise SystemExit(main())
+
+
+# --------------------------------------------------------------------------------------
+# The suite report: every study's section, the whole comparison, the thesis' questions
+# --------------------------------------------------------------------------------------
+
+#: The parameter each study varies, for the "which parameter matters most" table.
+PARAMETER = {"load_cases": "sea state (load case)", "vehicle_models": "vehicle model", "inclination": "cable inclination",
+             "irregularity": "rail irregularity (amplitude, wavelength)", "damping": "suspension damping",
+             "train": "one car or the 8-car train", "seeds": "irregular-sea realisation (seed)",
+             "oblique": "wave direction", "two_way": "trains passing each other", "full_length": "tunnel length",
+             "critical_speed": "speed (moving load)"}
+
+
+def _comfort_spread(cases: list[CaseData], speed: float = 100.0) -> tuple[float, float] | None:
+    """The smallest and largest ride-quality index of a study's cases at one speed."""
+    from .sections import common
+    def six_dof(c) -> bool:  # comfort needs the car's own dynamics; variants of the input data are left out
+        veh = next(iter((c.config.get("vehicles") or {}).values()), {})
+        return (veh.get("parameters") or {}).get("vehicle_model", "car_6dof") == "car_6dof" \
+            and "car.m_c" not in (veh.get("parameters") or {})
+
+    vals = [common.value(c, "car.W_quality_az_centre") for c in cases
+            if c.ok and c.speed == speed and c.group != "variant" and six_dof(c)]
+    vals = [v for v in vals if v is not None]
+    return (min(vals), max(vals)) if vals else None
+
+
+def suite_answers(built: list[tuple[str, list[CaseData], list["sections.Section"]]]) -> list[str]:
+    """The thesis' four questions, answered from the studies' numbers."""
+    by = {name: (cases, secs) for name, cases, secs in built}
+    out = []
+    find = {}
+    for name, (_, secs) in by.items():
+        for s in secs:
+            find.setdefault(name, {}).update(s.findings)
+    lc = sv = find.get("load_cases", {})  # the load-case study carries the serviceability section too
+    irr = find.get("irregularity", {})
+    parts = []
+    if "structural_all_pass" in sv:
+        w = sv.get("structural_worst") or {}
+        parts.append(("every" if sv["structural_all_pass"] else "not every") + " structural check of Tables 1.1 and 7.1"
+                     f" passes in the eight load cases (closest: {w.get('check', '-')} at"
+                     f" {_f((w.get('ratio') or 0) * 100, '.0f')} % of its limit, {w.get('case', '-')})")
+    if lc.get("worst_ride_quality"):
+        wq = lc["worst_ride_quality"]
+        parts.append(f"the worst ride quality in the storm is W = {_f(wq['value'], '.2f')} ({wq['case']}) on Sperling's"
+                     " scale, below the 3.0 'satisfactory' limit" if (wq["value"] or 0) < 3.0 else
+                     f"the worst ride quality in the storm is W = {_f(wq['value'], '.2f')} ({wq['case']}), above 3.0")
+    if lc.get("failed_checks"):
+        parts.append("the checks not passed in the load cases: " + ", ".join(lc["failed_checks"]))
+    if sv.get("vi_max_percent") is not None:
+        parts.append(f"motion sickness is negligible (ISO 2631-1 vomiting incidence ≤ {sv['vi_max_percent']:.2g} % per"
+                     f" crossing; {_f(sv.get('hours_to_vi10'), '.3g')} h of such motion would reach 10 %)")
+    if lc.get("failed_checks") is not None:
+        wheel = not any(x.startswith("wheel contact") for x in lc["failed_checks"])
+        parts.append("every wheel keeps contact in every load case" if wheel else "a wheel loses contact")
+    if parts:
+        out.append("**Is it safe and comfortable to cross in the storm?** From the load-case study: " + "; ".join(parts)
+                   + ". On comfort, the load-case study's own answer:")
+    if "load_cases" in by:
+        for s in by["load_cases"][1]:
+            out += [a for a in s.answers if a.startswith("**Is it comfortable")]
+            out += [a for a in s.answers if a.startswith("**Most critical")]
+    spreads = []
+    for name, (cases, _) in by.items():
+        sp = _comfort_spread(cases)
+        if sp and name in PARAMETER:
+            spreads.append((sp[1] - sp[0], name, sp))
+    if spreads:
+        spreads.sort(reverse=True)
+        d, name, sp = spreads[0]
+        out.append("**Which parameter matters most for comfort?** Over each study's cases at 100 m/s, the ride-quality"
+                   " index spans: " + "; ".join(f"{PARAMETER[n]} {s[0]:.2f} - {s[1]:.2f}" for _, n, s in spreads)
+                   + f". The {PARAMETER[name]} matters most (a spread of {d:.2f}).")
+    if "irregularity" in by:
+        for s in by["irregularity"][1]:
+            out += [a for a in s.answers if a.startswith("**Is the rail")]
+    return out
+
+
+def write_suite_report(root: str | Path, folders: list[Path] | None = None, embed: bool = False) -> dict[str, Path]:
+    """Write <root>/report.md and report.html over the study folders (all study folders
+    directly under root when not given)."""
+    from .results import atomic_write
+    from .sections import model as modelsec
+    from .suite import suite_studies
+
+    root = Path(root)
+    root.mkdir(parents=True, exist_ok=True)
+    if folders is None:
+        order = {n: i for i, n in enumerate(suite_studies())}
+        folders = sorted((p.parent for p in root.glob("*/study.json")),
+                         key=lambda p: (order.get(p.name.removesuffix("-reduced"), 99), p.name))
+    if not folders:
+        raise FileNotFoundError(f"{root}: no study folders (with study.json) under it; run `sft study run all` first")
+    built, overview, failures = [], [], []
+    for f in folders:
+        try:
+            sj, cases, st, secs, _ = build_study_sections(f)
+        except Exception as e:  # a damaged or unfinished study: say so, report the rest
+            failures.append(f"`{f.name}`: {type(e).__name__}: {e}")
+            continue
+        name = sj.get("name", f.name).removesuffix("-reduced")
+        built.append((name, cases, secs))
+        n_ok = sum(c.ok for c in cases)
+        overview.append([f"[{st.name}]({_rel(f / 'report.html', root)})", st.description, f"{n_ok}/{len(cases)}",
+                         _f(sj.get("wall_s"), ".0f"), sj.get("state", "-")])
+    doc = Doc()
+    doc.h(1, "The thesis' studies: the whole report")
+    doc.p("Every study of the thesis' Chapters 6 and 7 and the studies beyond it, run through the harness on the two"
+          " FMUs; each study's own report (with every case's plots) is linked in the table. Conventions as in the"
+          f" study reports: Sperling indices on Sperling's scale (cm/s²), the thesis' m/s² values"
+          f" {THESIS_SPERLING_FACTOR:.3f} times lower; heave and sway total unless marked dynamic.")
+    doc.table(["study", "what it runs", "cases finished", "wall time of the last run [s]", "state"], overview)
+    if failures:
+        doc.h(2, "Studies that could not be read")
+        doc.ul(failures)
+    ans = suite_answers(built)
+    if ans:
+        doc.h(2, "Answers to the thesis' questions")
+        for a in ans:
+            doc.p(a)
+    all_cases = [c for _, cases, _ in built for c in cases]
+    msec = modelsec.build(all_cases)
+    doc.h(2, "This project beside the thesis")
+    doc.p("Every number of the thesis the studies check, with the difference and its reason. 'Section', 'Table' and"
+          " 'Fig.' refer to shared/thesis.txt; docs/*.md are this project's model documents.")
+    rows = [["model", *r] for r in msec.comparison]
+    for name, _, secs in built:
+        rows += [[name, *r] for s in secs for r in s.comparison]
+    doc.table(["study", "quantity", "thesis", "this project", "difference", "explanation"], rows)
+    for title, header, trows in msec.tables:
+        d = Doc()
+        d.table(header, trows)
+        doc.details(title, d)
+    for name, _, secs in built:
+        for s in secs:
+            doc.h(2, s.title)
+            if s.intro:
+                doc.p(s.intro)
+            for a in s.answers:
+                doc.p(a)
+            for title, header, trows in s.tables:
+                d = Doc()
+                d.table(header, trows)
+                doc.details(title, d)
+            for p, cap in s.figures:
+                doc.fig(_rel(p, root), cap)
+    md = atomic_write(root / "report.md", to_markdown(doc))
+    page = atomic_write(root / "report.html", to_html(doc, "The thesis' studies", root, embed))
+    return {"md": md, "html": page}

@@ -400,10 +400,11 @@ def parse_study(data: Mapping[str, Any], path: Path | None = None, text: str = "
     report = dict(data.get("report") or {})
     _check_keys(report, _REPORT_KEYS, f"{where} [report]")
     from .sections import MODULES
-    sec = report.get("section", "load_cases")
-    if sec != "load_cases" and sec not in MODULES:
-        raise StudyError(f"{where} [report] section = {sec!r}: not a known section{cfgmod.nearest(str(sec), list(MODULES))}"
-                         f" (known: load_cases, {', '.join(sorted(MODULES))})")
+    secs = report.get("section", "load_cases")
+    for sec in [secs] if isinstance(secs, str) else secs:
+        if sec != "load_cases" and sec not in MODULES:
+            raise StudyError(f"{where} [report] section = {sec!r}: not a known section"
+                             f"{cfgmod.nearest(str(sec), list(MODULES))} (known: load_cases, {', '.join(sorted(MODULES))})")
     plots = data.get("plots", True)
     if not isinstance(plots, bool):
         raise StudyError(f"{where} plots: true or false")
@@ -1147,6 +1148,9 @@ EXAMPLES = """
 examples:
   python -m sft_harness.study run load_cases                 the default study: Table 6.1's eight load
                                                              cases at 50 and 100 m/s (+ references)
+  python -m sft_harness.study run all                        every study of the thesis and beyond, then
+                                                             the suite report results/report.html
+  python -m sft_harness.study run all --reduced              the same, reduced (few cases, short: CI)
   python -m sft_harness.study run load_cases --jobs 2 --out results/lc
   python -m sft_harness.study run smoke --out /tmp/smoke      the tiny CI study (2 cases, short)
   python -m sft_harness.study run my-study.toml               a study file of your own
@@ -1162,6 +1166,9 @@ the rest (failed, interrupted, changed); --force reruns everything.
 
 
 def _cmd_run(a: argparse.Namespace) -> int:
+    from . import suite
+    if a.study == suite.NAME:  # every study of the suite, then the suite report
+        return suite.cmd_run(a)
     try:
         st = load_study(a.study)
     except (StudyError, ConfigError) as e:
@@ -1201,7 +1208,10 @@ def _cmd_report(a: argparse.Namespace) -> int:
     from . import report as reportmod
 
     try:
-        paths = reportmod.write_report(a.folder, embed=a.embed)
+        if not (Path(a.folder) / "study.json").exists() and any(Path(a.folder).glob("*/study.json")):
+            paths = reportmod.write_suite_report(a.folder, embed=a.embed)  # a folder of study folders
+        else:
+            paths = reportmod.write_report(a.folder, embed=a.embed)
     except (StudyError, FileNotFoundError) as e:
         print(f"study report: {e}", file=sys.stderr)
         return 2
@@ -1247,7 +1257,10 @@ def parser() -> argparse.ArgumentParser:
                                    " per case), skipping those already finished with the same configuration;"
                                    " a failed case is reported and the others go on. Then write study.json,"
                                    " study.md and the report.", epilog=EXAMPLES, formatter_class=fmt)
-    r.add_argument("study", help=f"a study TOML file or a shipped study ({', '.join(list_studies())})")
+    r.add_argument("study", help=f"a study TOML file, a shipped study ({', '.join(list_studies())}), or 'all':"
+                                 " every study of the thesis, then the suite report results/report.html")
+    r.add_argument("--only", nargs="+", default=None, metavar="STUDY",
+                   help="with 'all': only these studies (the suite report covers them)")
     r.add_argument("--out", type=Path, default=None, help="study folder (default: results/<study name> in the"
                                                           " repository, so that a rerun resumes)")
     r.add_argument("--jobs", "-j", type=int, default=None, help="worker processes (default: os.cpu_count())")
@@ -1270,7 +1283,8 @@ def parser() -> argparse.ArgumentParser:
                        epilog="examples:\n  python -m sft_harness.study report results/load_cases\n"
                               "  python -m sft_harness.study report results/load_cases --embed",
                        formatter_class=fmt)
-    g.add_argument("folder", type=Path, help="the study folder (holds study.json)")
+    g.add_argument("folder", type=Path, help="the study folder (holds study.json), or a folder of study folders"
+                                             " (results/: the suite report)")
     g.add_argument("--embed", action="store_true", help="embed the figures in report.html (base64)")
     g.set_defaults(func=_cmd_report)
     s = sub.add_parser("show", help="list a study's cases and check their configurations, without running",

@@ -10,10 +10,11 @@ histories, spectra, envelopes along the tunnel).
 - ``profile.<q>.<stat>``: the envelope along the tunnel (``q`` in w_y, w_z, phi, M_y,
   M_z; ``stat`` dynamic_max_abs, x_dynamic_max, max_abs);
 - ``car.<key>``, ``car[<i>].<key>``, ``car[last].<key>``: a car's comfort figures
-  (``W_quality_az_centre``, ``W_comfort_vertical_az_front``, ``msdv_iso``, ``n_mv`` ...);
-  ``car`` is the first car;
-- ``tunnel.<calculated parameter>``: e.g. ``tunnel.static.heave_midspan``,
-  ``tunnel.foundation.kf_z``.
+  (``W_quality_az_centre``, ``W_comfort_vertical_az_front``, ``msdv_iso``, ``n_mv`` ...),
+  else its calculated parameters (``natural_frequency[1]``, ``zeta_s2``); ``car`` is the
+  first car;
+- ``tunnel.<key>``: the tunnel's key figures (``cable_min_tension_N``), else its
+  calculated parameters (``static.heave_midspan``, ``foundation.kf_z``, ``section.EI``).
 
 **Channel names** (:func:`channel`): ``midspan.<q>`` (the midspan monitor),
 ``car.<output>`` / ``car[last].<output>`` (``car.body.az``), or a recorded column as
@@ -60,12 +61,18 @@ def value(c, path: str) -> float | None:
     head, _, rest = path.partition(".")
     fig = c.figures or {}
     m = _CAR.match(head)
-    if m:
+    if m:  # the car's key figures, else its calculated parameters
         label = _car_label(c, m.group(1))
         d = (fig.get("cars") or {}).get(label) or {}
-        return _num(d.get(rest))
-    if head == "tunnel":
-        return _num((fig.get("tunnel") or {}).get(rest))
+        if rest in d:
+            return _num(d.get(rest))
+        calc = (((c.summary or {}).get("cars") or {}).get(label) or {}).get("calculated") or {}
+        return _num(calc.get(rest))
+    if head == "tunnel":  # the tunnel's key figures, else its calculated parameters
+        d = fig.get("tunnel") or {}
+        if d.get(rest) is not None:
+            return _num(d.get(rest))
+        return _num((((c.summary or {}).get("tunnel") or {}).get("calculated") or {}).get(rest))
     if head in ("midspan", "profile"):
         q, _, stat = rest.partition(".")
         return _num(((fig.get(head) or {}).get(q) or {}).get(stat))
@@ -143,7 +150,7 @@ def groups(cases: Sequence, axis: str | None) -> list[tuple[Any, list]]:
         return [(None, list(cases))]
     out: list[tuple[Any, list]] = []
     for c in cases:
-        v = c.values.get(axis)
+        v = c.group if axis == "group" else c.values.get(axis)
         for g in out:
             if g[0] == v:
                 g[1].append(c)
@@ -286,6 +293,21 @@ def spectrum(t: np.ndarray, y: np.ndarray, t0: float, t1: float, kind: str = "ps
         return amplitude_spectrum(seg - seg.mean(), fs)
     from scipy.signal import periodogram
     return periodogram(seg, fs=fs, window="hann", detrend="linear", scaling="density")
+
+
+def spectral_peak(c, quantity: str = "car.body.az", band: tuple[float, float] = (0.3, 30.0),
+                  car: str = "car") -> tuple[float, float] | None:
+    """(frequency, amplitude) of the largest line of a channel's amplitude spectrum over
+    the car's crossing, within `band` (Hz)."""
+    ch, w = channel(c, quantity), window(c, car)
+    if ch is None or not w:
+        return None
+    fr, amp = spectrum(ch[0], ch[1], w[0], w[1], "amplitude")
+    keep = (fr >= band[0]) & (fr <= band[1])
+    if not np.any(keep):
+        return None
+    i = int(np.argmax(np.where(keep, amp, -1.0)))
+    return float(fr[i]), float(amp[i])
 
 
 def spectrum_figure(cases: Sequence, path: Path, *, quantity: str, series: str | None = None,
