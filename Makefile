@@ -8,13 +8,14 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 CARGO  ?= cargo
 
-.PHONY: run test fmus venv rust-test py-test bench clean help
+.PHONY: run test fmus venv rust-test py-test bench studies clean help
 
 help:
 	@echo "make run    build the FMUs and run the main job"
 	@echo "make test   run every Rust and Python test"
 	@echo "make fmus   build release binaries and write dist/*.fmu"
 	@echo "make bench  print the speed benchmarks"
+	@echo "make studies  every study of the thesis and beyond, then results/report.html"
 
 $(VENV)/.installed: harness/pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -31,6 +32,10 @@ fmus:
 # report; rerunning resumes (finished cases are kept).
 run: fmus venv
 	$(PY) -m sft_harness study run load_cases
+
+# Every study of the thesis (Chapters 6-7) and beyond, resumable, then the suite report.
+studies: fmus venv
+	$(PY) -m sft_harness study run all
 
 rust-test:
 	$(CARGO) test --workspace --quiet
