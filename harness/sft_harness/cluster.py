@@ -84,14 +84,14 @@ class FmuCache(WorkerPlugin):
         self.filename = filename
         self.sha = hashlib.sha256(data).hexdigest()
         self.data = data
-        self.name = f"sft-fmu-{self.sha[:16]}"   # the plugin's name on the scheduler
+        self.name = f"sft-fmu-{self.sha[:16]}-{filename}"   # the plugin's name on the scheduler
 
     def setup(self, worker) -> None:
         self.ensure(Path(worker.local_directory))
 
     def ensure(self, root: Path) -> Path:
         """The FMU's path under `root`, written there if it is not (through a temporary
-        name and a rename: workers of one machine may share the folder)."""
+        name and a rename, so that a worker dying meanwhile leaves no truncated FMU)."""
         path = Path(root) / CACHE / self.sha[:16] / self.filename
         if not path.exists():
             path.parent.mkdir(parents=True, exist_ok=True)
@@ -301,14 +301,17 @@ class DaskBackend:
         except (TimeoutError, OSError):
             raise ClusterError(f"the dask scheduler at {self.address} has no workers (waited {timeout:g} s):"
                                f" start some with `dask worker {self.address} --nthreads 1`") from None
-        here = importlib.metadata.version("sft-harness")
+        try:
+            here = importlib.metadata.version("sft-harness")
+        except importlib.metadata.PackageNotFoundError:  # run from a source tree: nothing to compare with
+            here = None
         versions = self.client.run(importlib.metadata.version, "sft-harness", on_error="return")
         for addr, v in sorted(versions.items()):
             if isinstance(v, BaseException):
                 raise ClusterError(f"dask worker {addr} (scheduler {self.address}) cannot run the cases:"
                                    f" sft-harness is not installed there ({type(v).__name__}: {v});"
                                    f" install it there: pip install 'harness[cluster]' (version {here})")
-            if v != here:
+            if here is not None and v != here:
                 raise ClusterError(f"dask worker {addr} (scheduler {self.address}) has sft-harness {v},"
                                    f" this machine {here}: install the same version on the workers")
         threads = self.client.nthreads()

@@ -210,3 +210,41 @@ def test_an_unreachable_scheduler_is_named_and_nothing_is_lost(runs, capsys):
     assert _mtimes(remote) == before
     assert study.main(argv + ["--jobs", "2"]) == 2
     assert "--jobs is for the local process pool" in capsys.readouterr().err
+
+
+def test_a_worker_that_resolves_another_configuration_fails_the_case(tmp_path):
+    from sft_harness import cluster
+    from sft_harness.results import RunFolder
+
+    resolved, why = study._planned(study.load_study("smoke").cases[0])
+    assert why is None
+    folder = tmp_path / "case"
+    folder.mkdir()
+    local = {"tunnel": tmp_path / "w" / "SftTunnel.fmu", "vehicles.car": tmp_path / "w" / "SftTrainCar.fmu"}
+    on_worker = json.loads(json.dumps(resolved))   # as the worker writes it: its FMU paths ...
+    on_worker["tunnel"]["fmu"], on_worker["vehicles"]["car"]["fmu"] = str(local["tunnel"]), str(local["vehicles.car"])
+    RunFolder(folder).write_config(on_worker)
+    rec = {"status": "ok"}
+    cluster._as_on_the_client(folder, resolved, local, rec)
+    assert rec == {"status": "ok"} and study.same_configuration(folder, resolved)   # ... the client's config.toml
+    on_worker["run"]["step"] = 0.01                                              # ... another package version
+    RunFolder(folder).write_config(on_worker)
+    cluster._as_on_the_client(folder, resolved, local, rec)
+    assert rec["status"] == "failed" and "differs at run.step" in rec["error"]
+    assert "same version of sft-harness" in (folder / "error.txt").read_text()
+
+
+def test_an_archive_that_leaves_the_case_folder_is_refused(tmp_path):
+    import io
+    import tarfile
+
+    from sft_harness import cluster
+
+    buf = io.BytesIO()
+    with tarfile.open(fileobj=buf, mode="w") as tf:
+        info = tarfile.TarInfo("../outside.txt")
+        info.size = 2
+        tf.addfile(info, io.BytesIO(b"no"))
+    with pytest.raises(ValueError, match="refusing member '../outside.txt'"):
+        cluster.unpack(buf.getvalue(), tmp_path / "out" / "cases" / "x")
+    assert not (tmp_path / "out" / "outside.txt").exists() and not (tmp_path / "out" / "cases" / "x").exists()
