@@ -162,8 +162,10 @@ def groups(cases: Sequence, axis: str | None) -> list[tuple[Any, list]]:
 
 def fmt_value(axis: str | None, v: Any, names: dict[str, str] | None = None) -> str:
     """An axis value as a legend or panel label: ``names`` maps values to words."""
-    if names and str(v) in names:
-        return names[str(v)]
+    if names:
+        for key in (str(v), f"{v:g}" if isinstance(v, (int, float)) and not isinstance(v, bool) else None):
+            if key is not None and key in names:
+                return names[key]
     if axis is None:
         return ""
     if isinstance(v, float):
@@ -229,7 +231,7 @@ def sweep_figure(cases: Sequence, path: Path, *, x: str, y: str | Sequence[str],
             ax.set_title(fmt_value(panels, pv, names), fontsize=9, loc="left")
         ax.grid(alpha=0.3)
         if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=7, framealpha=0.9)
+            ax.legend(fontsize=6.5, framealpha=0.85, loc="best", ncol=2 if len(ax.get_lines()) > 6 else 1)
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     return save(fig, path)

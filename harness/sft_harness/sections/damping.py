@@ -50,7 +50,8 @@ def build(ctx: Context) -> Section:
             cases, ctx.figdir / f"damping_{key}.png", x="zeta",
             y=[f"car.{key}_az_{p}" for p, _ in POSITIONS], ylabels=[n for _, n in POSITIONS], series="speed",
             panels="group", names={**speed_names, "primary": "primary suspension ζs1 varied",
-                                   "secondary": "secondary suspension ζs2 varied"},
+                                   "secondary": "secondary suspension ζs2 varied",
+                                   "secondary-52t": "secondary ζs2 varied, the loaded 52 t carbody (Table 5.11)"},
             xlabel="damping ratio ζ (eq. 6.5)", ylabel=f"Sperling {name} W (Sperling's scale)",
             title=f"Sperling {name} at the carbody centre and above both bogies against the damping ratios"
                   " (thesis Fig. 6.16)"),
