@@ -477,8 +477,12 @@ def build_seeds(ctx: Context) -> Section:
                 + (f"; most probable largest in a 3-h storm ± {e['mp_storm']:.4f} m" if e else ""),
                 f"regular {cm.pct(r, thesis)}; irregular mean {cm.pct(s['mean'], r)} of the regular"
                 + (f", 3-h extreme {cm.pct(e['mp_storm'], r)}" if e else ""),
-                "the regular row is the load-case study's difference (quasi-static response, first sway mode 3.8 %"
-                " below Table 5.5, docs/tunnel-model.md difference 1). The irregular sea spreads the same H_s over a"
+                ("the regular row is the load-case study's difference (quasi-static response, first sway mode 3.8 %"
+                 " below Table 5.5, docs/tunnel-model.md difference 1)." if key == "sway" else
+                 "the regular row is the load-case study's difference (the thesis' one significant digit, read from"
+                 " its plots; the heave follows the wave force quasi-statically, set by the cables' stiffness and the"
+                 " Airy kinematics at 30 m depth).")
+                + " The irregular sea spreads the same H_s over a"
                 " band: its variance is H_s²/16 against the regular wave's H²/8, so its standard deviation is"
                 " smaller, but its wave groups exceed the regular amplitude within a 2-minute record in most seeds,"
                 " and a 3-hour storm's largest response is 1.7 - 1.9 times it; the thesis runs regular waves only and"
@@ -827,7 +831,7 @@ def build_oblique(ctx: Context) -> Section:
             " (wavenumber k cos beta): the bending stiffness resists it with EI (k cos beta)⁴, which is"
             f" {((d60 or {}).get('closed') or {}).get('EI_kappa4_over_kf_y') or 0:.2g}"
             " times the cables' sway stiffness at 60 deg; sway also loses sin beta of its load. The first mode's"
-            " modal force falls even faster, but the midspan response is not the first mode's alone (see the"
+            " modal-force factor does not govern the midspan, which many modes carry (see the"
             " answers)."])
         sec.comparison.append([
             f"midspan sway oscillation, beam sea H {h:g} m, T {t:g} s + 1.5 m/s",
