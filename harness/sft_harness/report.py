@@ -1144,6 +1144,9 @@ def load_case_findings(cases: list[CaseData]) -> dict[str, Any]:
                                         "value": ((heave.figures.get("midspan") or {}).get("w_z") or {})
                                         .get("steady_half_range")}
     out["all_checks_passed"] = all(not c.row.get("checks_failed") for c in main)
+    out["runs"] = len(main)
+    out["comfort_failed_runs"] = [c.label for c in main if any(x.startswith("Sperling") for x in
+                                                               (c.row.get("checks_failed") or []))]
     out["failed_checks"] = sorted({studymod.check_group(x.split(" at ")[0]) for c in main
                                    for x in (c.row.get("checks_failed") or [])})
     return out
@@ -1317,11 +1320,12 @@ if __name__ == "__main__":
 # --------------------------------------------------------------------------------------
 
 #: The parameter each study varies, for the "which parameter matters most" table.
-PARAMETER = {"load_cases": "sea state (load case)", "vehicle_models": "vehicle model", "inclination": "cable inclination",
+PARAMETER = {"load_cases": "sea state (load case)", "inclination": "cable inclination",
              "irregularity": "rail irregularity (amplitude, wavelength)", "damping": "suspension damping",
              "train": "one car or the 8-car train", "seeds": "irregular-sea realisation (seed)",
-             "oblique": "wave direction", "two_way": "trains passing each other", "full_length": "tunnel length",
-             "critical_speed": "speed (moving load)"}
+             "oblique": "wave direction", "two_way": "trains passing each other", "full_length": "tunnel length"}
+# (vehicle_models and critical_speed vary the vehicle's idealisation and the speed of a moving load: the
+# carbody comfort of their cases is not a function of their parameter)
 
 
 def _comfort_spread(cases: list[CaseData], speed: float = 100.0) -> tuple[float, float] | None:
@@ -1354,13 +1358,11 @@ def suite_answers(built: list[tuple[str, list[CaseData], list["sections.Section"
         parts.append(("every" if sv["structural_all_pass"] else "not every") + " structural check of Tables 1.1 and 7.1"
                      f" passes in the eight load cases (closest: {w.get('check', '-')} at"
                      f" {_f((w.get('ratio') or 0) * 100, '.0f')} % of its limit, {w.get('case', '-')})")
-    if lc.get("worst_ride_quality"):
-        wq = lc["worst_ride_quality"]
-        parts.append(f"the worst ride quality in the storm is W = {_f(wq['value'], '.2f')} ({wq['case']}) on Sperling's"
-                     " scale, below the 3.0 'satisfactory' limit" if (wq["value"] or 0) < 3.0 else
-                     f"the worst ride quality in the storm is W = {_f(wq['value'], '.2f')} ({wq['case']}), above 3.0")
-    if lc.get("failed_checks"):
-        parts.append("the checks not passed in the load cases: " + ", ".join(lc["failed_checks"]))
+    if lc.get("comfort_failed_runs") is not None:
+        bad, n = lc["comfort_failed_runs"], lc["runs"]
+        parts.append(f"Sperling's comfort limits (3.0 ride quality, 2.5 ride comfort, Sperling's scale, over the carbody"
+                     f" centre and above both bogies) are exceeded in {len(bad)} of {n} load-case runs"
+                     + (f" ({', '.join(bad)})" if bad else ""))
     if sv.get("vi_max_percent") is not None:
         parts.append(f"motion sickness is negligible (ISO 2631-1 vomiting incidence ≤ {sv['vi_max_percent']:.2g} % per"
                      f" crossing; {_f(sv.get('hours_to_vi10'), '.3g')} h of such motion would reach 10 %)")
