@@ -35,6 +35,7 @@ import numpy as np
 
 from . import sections
 from . import study as studymod
+from .comfort import en12299_class, sperling_class
 from .study import THESIS_SPERLING_FACTOR, _f
 
 # --------------------------------------------------------------------------------------
@@ -735,6 +736,12 @@ def comparison_rows(cases: list[CaseData], t_from: float) -> list[list[str]]:
     by = _by_lc(cases)
     main = list(by.values())
     wave = [c for c in main if c.waves]
+    return (_static_heave_rows(main) + _wave_motion_rows(main, wave, t_from) + _twist_rows(main)
+            + _structural_check_rows(wave) + _table_6_4_rows(by, cases) + _table_7_3_rows(by))
+
+
+def _static_heave_rows(main: list[CaseData]) -> list[list[str]]:
+    """The static heave against Section 8.1's 0.26 m."""
     rows: list[list[str]] = []
     if main:
         sh = next((c.figures["tunnel"].get("static.heave_midspan") for c in main if c.figures.get("tunnel")), None)
@@ -747,6 +754,12 @@ def comparison_rows(cases: list[CaseData], t_from: float) -> list[list[str]]:
                      " frequencies and static heave (docs/tunnel-cables.md); with the smeared foundation (BOEF) the"
                      " same loads give 0.270 m (docs/tunnel-model.md: the BOES modal sums weight vertical and"
                      " inclined stations equally)."])
+    return rows
+
+
+def _wave_motion_rows(main: list[CaseData], wave: list[CaseData], t_from: float) -> list[list[str]]:
+    """Heave oscillation and range, and sway, of the wave load cases against Sections 7.2 and 8.1."""
+    rows: list[list[str]] = []
     if wave:
         hh = [c.figures["midspan"]["w_z"]["steady_half_range"] for c in wave]
         rows.append(["heave oscillation about the static heave (wave load cases, steady state)",
@@ -775,6 +788,12 @@ def comparison_rows(cases: list[CaseData], t_from: float) -> list[list[str]]:
                      " give (docs/tunnel-model.md, difference 1), and a quasi-static response scales with 1/stiffness;"
                      " the inertia coefficient 1 + C_a = 2 (Section 2.4.4) sets the wave force. The mean current"
                      " adds only 5 - 11 mm (drag coefficient 0.7 chosen, the thesis gives none)."])
+    return rows
+
+
+def _twist_rows(main: list[CaseData]) -> list[list[str]]:
+    """The car's twist in still water against Section 6.2's order 1e-5 rad."""
+    rows: list[list[str]] = []
     st = [c for c in main if c.lc == 0]
     if st:
         tw = [c.figures["midspan"]["phi"]["max_abs"] for c in st]
@@ -783,7 +802,12 @@ def comparison_rows(cases: list[CaseData], t_from: float) -> list[list[str]]:
                      "agrees in order. This model's torsion uses the polar mass moment (the thesis' diametral one is"
                      " half of it) and the cables' torsional stiffness from their geometry (docs/tunnel-model.md,"
                      " differences 2 and 3): the torsion frequencies are lower than Table 5.6's."])
-    # checks the thesis discusses (Sections 7.2)
+    return rows
+
+
+def _structural_check_rows(wave: list[CaseData]) -> list[list[str]]:
+    """The checks of Tables 1.1 and 7.1 the thesis discusses (Section 7.2)."""
+    rows: list[list[str]] = []
     if wave:
         groups = [c.figures.get("check_groups") or {} for c in wave]
 
@@ -815,7 +839,12 @@ def comparison_rows(cases: list[CaseData], t_from: float) -> list[list[str]]:
                          f" {_pf(all(x['passed'] for x in acc))}", "agrees with the thesis' reading",
                          "with a static start there is no step-load noise; the wave-driven accelerations are"
                          " omega^2 times the displacement amplitude, a few hundredths of m/s²."])
-    # Sperling, Table 6.4
+    return rows
+
+
+def _table_6_4_rows(by: dict[tuple[int, float], CaseData], cases: list[CaseData]) -> list[list[str]]:
+    """Sperling indices of the single car against Table 6.4."""
+    rows: list[list[str]] = []
     c8 = by.get((8, 100.0))
     if c8 is not None and c8.row.get("W_quality_az_centre_thesis") is not None:
         q, cm = TABLE_6_4["single train car"]
@@ -842,7 +871,12 @@ def comparison_rows(cases: list[CaseData], t_from: float) -> list[list[str]]:
                      " the rail from the undeformed line (the thesis) adds the static heave's slope at the shores;"
                      " the variant shows its effect on the index is small. The tunnel barely matters: the rigid track"
                      " gives the same vertical index (see the comfort answers below)."])
-    # Table 7.3
+    return rows
+
+
+def _table_7_3_rows(by: dict[tuple[int, float], CaseData]) -> list[list[str]]:
+    """The illness rating against Table 7.3."""
+    rows: list[list[str]] = []
     irs = [(lc, v, c.row.get("ir_thesis")) for (lc, v), c in by.items() if lc in TABLE_7_3 and c.row.get("ir_thesis")]
     if irs:
         speeds = sorted({v for _, v, _ in irs})
@@ -864,7 +898,6 @@ def comparison_rows(cases: list[CaseData], t_from: float) -> list[list[str]]:
                      " far below 0.5 ('I felt all right'); docs/comfort.md explains why the constant weight 0.067"
                      " understates the wave-frequency dose and the ISO 2631-1 Wf MSDV is the one to use."])
     return rows
-
 
 def qualitative_rows(cases: list[CaseData], t_from: float) -> list[list[str]]:
     """The thesis' statements about Figs. 6.9-6.11 against the numbers."""
@@ -922,10 +955,13 @@ def qualitative_rows(cases: list[CaseData], t_from: float) -> list[list[str]]:
 
 def answers(cases: list[CaseData]) -> list[str]:
     """Which load case is the most critical, and is the ride comfortable: from the numbers."""
-    from .comfort import en12299_class, sperling_class
-
-    out = []
     by = _by_lc(cases)
+    return _critical_load_case_answer(by) + _comfort_answer(cases, by)
+
+
+def _critical_load_case_answer(by: dict[tuple[int, float], CaseData]) -> list[str]:
+    """The load case that loads the structure most, by sway, heave, cable tension, acceleration and checks."""
+    out = []
     wave = [c for c in by.values() if c.lc and c.lc > 0]
     if wave:
         def best(key, fn, largest=True):
@@ -996,7 +1032,12 @@ def answers(cases: list[CaseData]) -> list[str]:
                 txt += (f" The car's speed changes the largest sway by at most {max(diffs) * 100:.2g} %: the sea state,"
                         " not the train, loads the tunnel.")
         out.append(txt)
-    # comfort
+    return out
+
+
+def _comfort_answer(cases: list[CaseData], by: dict[tuple[int, float], CaseData]) -> list[str]:
+    """Is the ride comfortable: per speed, against the rigid track and the thesis' conclusion."""
+    out = []
     speeds = sorted({c.speed for c in by.values() if c.speed})
     rigid = {c.speed: c for c in cases if c.ok and c.rigid and c.group != "variant"}
     lines, bad_speeds = [], []
@@ -1004,49 +1045,10 @@ def answers(cases: list[CaseData]) -> list[str]:
         cs = [c for c in by.values() if c.speed == v and c.row.get("W_quality_az_centre") is not None]
         if not cs:
             continue
-        wq = [c.row["W_quality_az_centre"] for c in cs]
-        wc = [c.row["W_comfort_vertical_az_centre"] for c in cs]
-        wl = [c.row["W_comfort_lateral_ay_centre"] for c in cs]
-        nmv = [c.row["n_mv"] for c in cs if c.row.get("n_mv") is not None]
-        vi = [c.row["vi_iso_percent"] for c in cs if c.row.get("vi_iso_percent") is not None]
-        failing = sorted({c.label for c in cs if any(not g["passed"] for k, g in (c.figures.get("check_groups") or {})
-                                                     .items() if k.startswith(("Sperling", "EN 12299", "thesis illness",
-                                                                               "ISO 2631")))})
-        s = (f"At **{v:g} m/s**: ride quality W = {_rng(wq)} ('{sperling_class(max(wq), 'quality')}', limit 3.0),"
-             f" vertical ride comfort {_rng(wc)} ('{sperling_class(max(wc), 'comfort')}', limit 2.5), lateral"
-             f" {_rng(wl)} ('{sperling_class(max(wl), 'comfort')}') on Sperling's scale; in the thesis' units"
-             f" {_rng([x / THESIS_SPERLING_FACTOR for x in wq])} / {_rng([x / THESIS_SPERLING_FACTOR for x in wc])}"
-             f" ('{sperling_class(max(wq) / THESIS_SPERLING_FACTOR, 'quality')}' /"
-             f" '{sperling_class(max(wc) / THESIS_SPERLING_FACTOR, 'comfort')}' if read on Sperling's scale, as the"
-             " thesis does).")
-        if nmv:
-            s += f" EN 12299 N_MV {_rng(nmv, '.2f')} ('{en12299_class(max(nmv))}', from a record far shorter than 5 min)."
-        if vi:
-            s += f" ISO 2631-1 vomiting incidence {_rng(vi, '.2g')} %: no motion sickness in one crossing."
-        r = rigid.get(v)
-        if r is not None and r.row.get("W_quality_az_centre") is not None:
-            d = max(abs(x - r.row["W_quality_az_centre"]) for x in wq)
-            irr = r.config.get("track") or {}
-            s += (f" The rigid track gives W = {r.row['W_quality_az_centre']:.3f} (vertical comfort"
-                  f" {r.row['W_comfort_vertical_az_centre']:.3f}): the tunnel and the sea state change the vertical"
-                  f" indices by at most {d:.3f}. The vertical ride is the rail irregularity's"
-                  f" ({float(irr.get('amplitude', 0)) * 1e3:g} mm over {float(irr.get('wavelength', 100)):g} m, felt at"
-                  f" V/γ0 = {v / float(irr.get('wavelength', 100)):g} Hz; Table 5.10's 34 t carbody bounces at 1.31 Hz). The sea"
-                  f" state shows laterally: the lateral index rises from {min(wl):.2f} (still water) to {max(wl):.2f}.")
-        if failing:
-            why = {}
-            for c in cs:
-                for k, g in (c.figures.get("check_groups") or {}).items():
-                    if not g["passed"] and k.startswith(("Sperling", "EN 12299", "thesis illness", "ISO 2631")):
-                        why.setdefault(k, []).append(g)
-            reasons = "; ".join(f"{k} up to {max(g['value'] for g in gs):.3f} > {gs[0]['limit']:g}"
-                                f" (worst at {max(gs, key=lambda g: g['value'])['where'].split(' ')[-1]})"
-                                for k, gs in why.items())
-            s += (f" **Not comfortable by the limits used here** in {len(failing)} of {len(cs)} case(s): {reasons}.")
-            bad_speeds.append(v)
-        else:
-            s += " **Comfortable**: every comfort check passes."
+        s, bad = _comfort_at_speed(v, cs, rigid)
         lines.append(s)
+        if bad:
+            bad_speeds.append(v)
     if lines:
         tail = " The thesis concludes (Section 7.4) that the passengers feel no discomfort."
         if bad_speeds:
@@ -1059,6 +1061,53 @@ def answers(cases: list[CaseData]) -> list[str]:
         out.append("**Is it comfortable?** " + " ".join(lines) + tail)
     return out
 
+
+def _comfort_at_speed(v: float, cs: list[CaseData], rigid: dict[float, CaseData]) -> tuple[str, bool]:
+    """The comfort answer at one speed and whether a comfort check failed there."""
+    bad = False
+    wq = [c.row["W_quality_az_centre"] for c in cs]
+    wc = [c.row["W_comfort_vertical_az_centre"] for c in cs]
+    wl = [c.row["W_comfort_lateral_ay_centre"] for c in cs]
+    nmv = [c.row["n_mv"] for c in cs if c.row.get("n_mv") is not None]
+    vi = [c.row["vi_iso_percent"] for c in cs if c.row.get("vi_iso_percent") is not None]
+    failing = sorted({c.label for c in cs if any(not g["passed"] for k, g in (c.figures.get("check_groups") or {})
+                                                 .items() if k.startswith(("Sperling", "EN 12299", "thesis illness",
+                                                                           "ISO 2631")))})
+    s = (f"At **{v:g} m/s**: ride quality W = {_rng(wq)} ('{sperling_class(max(wq), 'quality')}', limit 3.0),"
+         f" vertical ride comfort {_rng(wc)} ('{sperling_class(max(wc), 'comfort')}', limit 2.5), lateral"
+         f" {_rng(wl)} ('{sperling_class(max(wl), 'comfort')}') on Sperling's scale; in the thesis' units"
+         f" {_rng([x / THESIS_SPERLING_FACTOR for x in wq])} / {_rng([x / THESIS_SPERLING_FACTOR for x in wc])}"
+         f" ('{sperling_class(max(wq) / THESIS_SPERLING_FACTOR, 'quality')}' /"
+         f" '{sperling_class(max(wc) / THESIS_SPERLING_FACTOR, 'comfort')}' if read on Sperling's scale, as the"
+         " thesis does).")
+    if nmv:
+        s += f" EN 12299 N_MV {_rng(nmv, '.2f')} ('{en12299_class(max(nmv))}', from a record far shorter than 5 min)."
+    if vi:
+        s += f" ISO 2631-1 vomiting incidence {_rng(vi, '.2g')} %: no motion sickness in one crossing."
+    r = rigid.get(v)
+    if r is not None and r.row.get("W_quality_az_centre") is not None:
+        d = max(abs(x - r.row["W_quality_az_centre"]) for x in wq)
+        irr = r.config.get("track") or {}
+        s += (f" The rigid track gives W = {r.row['W_quality_az_centre']:.3f} (vertical comfort"
+              f" {r.row['W_comfort_vertical_az_centre']:.3f}): the tunnel and the sea state change the vertical"
+              f" indices by at most {d:.3f}. The vertical ride is the rail irregularity's"
+              f" ({float(irr.get('amplitude', 0)) * 1e3:g} mm over {float(irr.get('wavelength', 100)):g} m, felt at"
+              f" V/γ0 = {v / float(irr.get('wavelength', 100)):g} Hz; Table 5.10's 34 t carbody bounces at 1.31 Hz). The sea"
+              f" state shows laterally: the lateral index rises from {min(wl):.2f} (still water) to {max(wl):.2f}.")
+    if failing:
+        why = {}
+        for c in cs:
+            for k, g in (c.figures.get("check_groups") or {}).items():
+                if not g["passed"] and k.startswith(("Sperling", "EN 12299", "thesis illness", "ISO 2631")):
+                    why.setdefault(k, []).append(g)
+        reasons = "; ".join(f"{k} up to {max(g['value'] for g in gs):.3f} > {gs[0]['limit']:g}"
+                            f" (worst at {max(gs, key=lambda g: g['value'])['where'].split(' ')[-1]})"
+                            for k, gs in why.items())
+        s += (f" **Not comfortable by the limits used here** in {len(failing)} of {len(cs)} case(s): {reasons}.")
+        bad = True
+    else:
+        s += " **Comfortable**: every comfort check passes."
+    return s, bad
 
 def checks_table(cases: list[CaseData]) -> tuple[list[str], list[list[str]]]:
     fams: dict[str, dict[str, Any]] = {}
