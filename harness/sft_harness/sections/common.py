@@ -436,3 +436,53 @@ def key_table(cases: Iterable, columns: Sequence[tuple[str, str, str, float]],
             row.append(f(None if v is None else v * sc, fm) if c.ok else c.status)
         rows.append(row)
     return header, rows
+
+
+# --------------------------------------------------------------------------------------
+# A moving-vehicle case: its speed, train, tunnel length and calculated parameters
+# --------------------------------------------------------------------------------------
+
+
+def car_speed(c) -> float | None:
+    """The first car's speed (m/s, unsigned): the recorded one, else the study's `speed`
+    axis (the first entry where the axis gives one speed per train)."""
+    car = next(iter((c.figures.get("cars") or {}).values()), {})
+    v = car.get("speed_m_s")
+    if v is None:
+        v = c.values.get("speed")
+        v = v[0] if isinstance(v, list) else v
+    return None if v is None else abs(float(v))
+
+
+def n_cars(c) -> int:
+    """The number of cars that ran (the recorded cars, else the study's `train` axis)."""
+    return len(c.figures.get("cars") or {}) or int(c.values.get("train") or 1)
+
+
+def tunnel_length(c) -> float:
+    """The tunnel length the run used (m): the resolved one, else the configured one."""
+    return float((c.config.get("resolved") or {}).get("length_m") or c.config.get("tunnel", {}).get("length")
+                 or 1000.0)
+
+
+def first_car_calculated(c, name: str) -> float | None:
+    """A calculated parameter of the case's first car (summary.json), e.g. static_wheel_load.
+    Unlike ``value(c, "car.<name>")`` this never reads the car's key figures."""
+    car = next(iter((c.summary.get("cars") or {}).values()), {})
+    return _num((car.get("calculated") or {}).get(name))
+
+
+def tunnel_calculated(c, name: str) -> float | None:
+    """A calculated parameter of the tunnel (summary.json), e.g. section.EI. Unlike
+    ``value(c, "tunnel.<name>")`` this never reads the tunnel's key figures."""
+    return _num((((c.summary.get("tunnel") or {}).get("calculated")) or {}).get(name))
+
+
+def percent(x: float | None, fmt: str = "+.2f") -> str:
+    """A ratio as a percentage cell ("-" where missing)."""
+    return "-" if x is None else f"{x * 100:{fmt}} %"
+
+
+def scaled(x: float | None, scale: float, fmt: str) -> str:
+    """A value in other units (x * scale) as a cell ("-" where missing)."""
+    return f(None if x is None else x * scale, fmt)

@@ -164,22 +164,22 @@ def plateau(xs: Sequence[float], ys: Sequence[float], frac: float = 0.98) -> tup
 # --------------------------------------------------------------------------------------
 
 
+# The vehicle and tunnel facts every moving-vehicle section reads (sections.common).
+speed, length = cm.car_speed, cm.tunnel_length
+
+
 def _tparams(c) -> dict[str, Any]:
     return ((c.config.get("tunnel") or {}).get("parameters")) or {}
 
 
 def calc(c, name: str) -> float | None:
     """A tunnel calculated parameter of a case (summary.json)."""
-    return cm._num((((c.summary.get("tunnel") or {}).get("calculated")) or {}).get(name))
+    return cm.tunnel_calculated(c, name)
 
 
 def support(c) -> str:
     v = str(_tparams(c).get("tunnel.support_model", 0))
     return "BOEF" if v in ("1", "smeared") else "BOES"
-
-
-def length(c) -> float:
-    return float((c.config.get("resolved") or {}).get("length_m") or 1000.0)
 
 
 def spacing(c) -> float:
@@ -195,12 +195,6 @@ def n_modes(c) -> int:
 
 def damping(c) -> float:
     return float(_tparams(c).get("tunnel.damping_ratio", DEFAULTS["damping_ratio"]))
-
-
-def speed(c) -> float | None:
-    car = next(iter((c.figures.get("cars") or {}).values()), {})
-    v = car.get("speed_m_s") if car.get("speed_m_s") is not None else c.values.get("speed")
-    return None if v is None else abs(float(v))
 
 
 def family(c) -> tuple[str, float, float, int, float]:
@@ -219,8 +213,7 @@ def family_name(f: tuple) -> str:
 
 
 def wheel_load(c) -> float | None:
-    car = next(iter((c.summary.get("cars") or {}).values()), {})
-    return cm._num((car.get("calculated") or {}).get("static_wheel_load"))
+    return cm.first_car_calculated(c, "static_wheel_load")
 
 
 def wheel_offsets(c) -> list[float]:
@@ -619,31 +612,22 @@ def _f(x, fmt=".3g"):
 
 
 def _mm(x, fmt=".3f"):
-    return cm.f(None if x is None else x * 1e3, fmt)
+    return cm.scaled(x, 1e3, fmt)
 
 
-def build(ctx: Context) -> Section:
-    sec = Section(title="Critical speed (thesis Section 6.2, Figs. 6.2-6.6, eqs. 6.2, 6.3)")
-    sec.intro = ("One car as a moving load (four wheel loads P0 = 160 kN, Table 5.10) crosses the tunnel in still"
-                 " water; the key figure is the largest dynamic midspan heave (from the static equilibrium) over"
-                 " the run, against the speed (the thesis' Fig. 6.3). This project's critical speed is the speed of"
-                 " the largest response: the vertex of the parabola through the largest sample and its"
-                 " neighbours, with the range of speeds within 2 % of the largest sample (the peaks are broad)."
-                 " The closed forms use each run's calculated parameters (section.EI, section.mass_per_length,"
-                 " section.added_mass, foundation.kf_z), with the structural mass m (the thesis' m and ρA) and"
-                 " with the added mass m_a of the water included. Station spacing h = cables.spacing; the thesis'"
-                 " 'cable spacing' s is the distance between two sets of the same kind, s = 2 h (Section 5.3:"
-                 " sets every 100 m, a support every 50 m).")
-    sw = sweeps(ctx.cases)
-    main = _main(sw)
-    if main is None:
-        sec.answers.append("No finished case: nothing to report.")
-        return sec
-    fd = ctx.figdir
-    sps = spacing_sweeps(sw, main)
-    lns = length_sweeps(sw, main)
-    var = variants(sw, main)
+INTRO = ("One car as a moving load (four wheel loads P0 = 160 kN, Table 5.10) crosses the tunnel in still"
+         " water; the key figure is the largest dynamic midspan heave (from the static equilibrium) over"
+         " the run, against the speed (the thesis' Fig. 6.3). This project's critical speed is the speed of"
+         " the largest response: the vertex of the parabola through the largest sample and its"
+         " neighbours, with the range of speeds within 2 % of the largest sample (the peaks are broad)."
+         " The closed forms use each run's calculated parameters (section.EI, section.mass_per_length,"
+         " section.added_mass, foundation.kf_z), with the structural mass m (the thesis' m and ρA) and"
+         " with the added mass m_a of the water included. Station spacing h = cables.spacing; the thesis'"
+         " 'cable spacing' s is the distance between two sets of the same kind, s = 2 h (Section 5.3:"
+         " sets every 100 m, a support every 50 m).")
 
+
+def _figures_main(sec: Section, main: Sweep, fd: Path) -> None:
     sec.figure(fig_eq62(main, fd / "eq62_modes.png"),
                "Eq. 6.2 per mode n of the 1 km tunnel (thesis Fig. 6.2), with the structural mass (the thesis' m)"
                " and with the added mass included; dotted: eq. 6.3, the same expression's minimum over a"
@@ -654,45 +638,56 @@ def build(ctx: Context) -> Section:
                " wheel has left, and at the 0.9 L monitor; vertical lines: eqs. 6.2 and 6.3 from the run's"
                " parameters and the thesis' ~300 m/s; horizontal: the quasi-static deflection under the car"
                " (10-mode hinged beam on the smeared foundation).")
-    if len(sps) > 1:
-        labels = {h: f"s = {2 * h:g} m (stations every {h:g} m)" for h in {s.key[2] for s in sps}}
-        views = [view(c, model=s.key[0], spacing=labels[s.key[2]]) for s in sps for c in s.cases]
 
-        def sweep_of(members):
-            hs = {family(c)[2] for c in members}
-            return next((s for s in sps if s.key[2] in hs), None) if len(hs) == 1 else None
-        sec.figure(_sweep_fig(views, fd / "boes_boef_vs_speed.png", series="model", panels="spacing",
-                              sweep_of=sweep_of, names={"BOES": "BOES (discrete cable stations)",
-                                                        "BOEF": "BOEF (smeared foundation)", **{v: v for v in
-                                                                                                labels.values()}},
-                              title="BOES and BOEF: largest dynamic midspan heave against the speed per cable"
-                                    " spacing (thesis Fig. 6.4)"),
-                   "Largest dynamic midspan heave against the speed on discrete supports (BOES) and on the smeared"
-                   " foundation (BOEF), one panel per cable spacing s (thesis Fig. 6.4); lines: eqs. 6.2 and 6.3 of"
-                   " the panel's foundation stiffness, the quasi-static deflection on it.")
-        sec.figure(fig_spacing(sps, fd / "critical_speed_vs_spacing.png"),
-                   "The simulated critical speed against the cable spacing, BOES and BOEF (bars: the speeds within"
-                   " 2 % of the largest sample), beside eq. 6.3 and the lowest mode of eq. 6.2 with both masses.")
-    if len(lns) > 1:
-        labels = {s.key[1]: f"L = {s.key[1]:g} m ({s.key[3]} modes per field)" for s in lns}
-        views = [view(c, length=labels[s.key[1]]) for s in lns for c in s.cases]
-        sec.figure(_sweep_fig(views, fd / "lengths_vs_speed.png", series="length", panels=None,
-                              names={v: v for v in labels.values()}, sweep_of=lambda m: main, quasi_static=False,
-                              title=f"Largest dynamic midspan heave against the speed per length, s ="
-                                    f" {2 * main.key[2]:g} m (thesis Fig. 6.5)"),
-                   "Largest dynamic midspan heave against the speed for three tunnel lengths at the same cable"
-                   f" spacing (s = {2 * main.key[2]:g} m), modes scaled with the length (the same shortest"
-                   " wavelength, 200 m); lines: eqs. 6.2 and 6.3 of the 1 km tunnel.")
-    if var:
-        names = {"main": f"{main.key[3]} modes, {main.key[4] * 100:g} % damping (this project's default)",
-                 "modes": "30 modes per field, 1 ms substeps", "undamped": "no structural damping (the thesis)"}
-        views = [view(c, variant=k) for k, s in [("main", main), *var.items()] for c in s.cases]
-        sec.figure(_sweep_fig(views, fd / "variants_vs_speed.png", series="variant", panels=None, names=names,
-                              sweep_of=lambda m: main, quasi_static=False,
-                              title=f"Mode count and structural damping, {main.name}"),
-                   "The main sweep with the thesis' 10 modes and this model's 2 % modal damping, against 30 modes"
-                   " per field (1 ms substeps) and against no structural damping (the thesis').")
-    # Fig. 6.6 and the time histories at the critical speed
+
+def _figures_spacing(sec: Section, sps: list[Sweep], fd: Path) -> None:
+    """Fig. 6.4: BOES and BOEF per spacing, and the critical speed against the spacing."""
+    labels = {h: f"s = {2 * h:g} m (stations every {h:g} m)" for h in {s.key[2] for s in sps}}
+    views = [view(c, model=s.key[0], spacing=labels[s.key[2]]) for s in sps for c in s.cases]
+
+    def sweep_of(members):  # a panel's closed forms are those of its spacing
+        hs = {family(c)[2] for c in members}
+        return next((s for s in sps if s.key[2] in hs), None) if len(hs) == 1 else None
+    names = {"BOES": "BOES (discrete cable stations)", "BOEF": "BOEF (smeared foundation)",
+             **{v: v for v in labels.values()}}
+    sec.figure(_sweep_fig(views, fd / "boes_boef_vs_speed.png", series="model", panels="spacing",
+                          sweep_of=sweep_of, names=names,
+                          title="BOES and BOEF: largest dynamic midspan heave against the speed per cable"
+                                " spacing (thesis Fig. 6.4)"),
+               "Largest dynamic midspan heave against the speed on discrete supports (BOES) and on the smeared"
+               " foundation (BOEF), one panel per cable spacing s (thesis Fig. 6.4); lines: eqs. 6.2 and 6.3 of"
+               " the panel's foundation stiffness, the quasi-static deflection on it.")
+    sec.figure(fig_spacing(sps, fd / "critical_speed_vs_spacing.png"),
+               "The simulated critical speed against the cable spacing, BOES and BOEF (bars: the speeds within"
+               " 2 % of the largest sample), beside eq. 6.3 and the lowest mode of eq. 6.2 with both masses.")
+
+
+def _figures_lengths(sec: Section, lns: list[Sweep], main: Sweep, fd: Path) -> None:
+    """Fig. 6.5: the lengths at the main sweep's spacing."""
+    labels = {s.key[1]: f"L = {s.key[1]:g} m ({s.key[3]} modes per field)" for s in lns}
+    views = [view(c, length=labels[s.key[1]]) for s in lns for c in s.cases]
+    sec.figure(_sweep_fig(views, fd / "lengths_vs_speed.png", series="length", panels=None,
+                          names={v: v for v in labels.values()}, sweep_of=lambda m: main, quasi_static=False,
+                          title=f"Largest dynamic midspan heave against the speed per length, s ="
+                                f" {2 * main.key[2]:g} m (thesis Fig. 6.5)"),
+               "Largest dynamic midspan heave against the speed for three tunnel lengths at the same cable"
+               f" spacing (s = {2 * main.key[2]:g} m), modes scaled with the length (the same shortest"
+               " wavelength, 200 m); lines: eqs. 6.2 and 6.3 of the 1 km tunnel.")
+
+
+def _figures_variants(sec: Section, var: dict[str, Sweep], main: Sweep, fd: Path) -> None:
+    names = {"main": f"{main.key[3]} modes, {main.key[4] * 100:g} % damping (this project's default)",
+             "modes": "30 modes per field, 1 ms substeps", "undamped": "no structural damping (the thesis)"}
+    views = [view(c, variant=k) for k, s in [("main", main), *var.items()] for c in s.cases]
+    sec.figure(_sweep_fig(views, fd / "variants_vs_speed.png", series="variant", panels=None, names=names,
+                          sweep_of=lambda m: main, quasi_static=False,
+                          title=f"Mode count and structural damping, {main.name}"),
+               "The main sweep with the thesis' 10 modes and this model's 2 % modal damping, against 30 modes"
+               " per field (1 ms substeps) and against no structural damping (the thesis').")
+
+
+def _figures_critical(sec: Section, main: Sweep, sps: list[Sweep], var: dict[str, Sweep], fd: Path) -> None:
+    """Fig. 6.6 and the time histories at the critical speed."""
     boef = _pair(sps, main.key[2])[1]
     crit = [s.peak_case for s in (main, boef, var.get("undamped")) if s is not None and s.resolved]
     ref = main.at(100.0)
@@ -706,14 +701,36 @@ def build(ctx: Context) -> Section:
                "The largest and smallest dynamic heave and vertical bending moment at the 41 profile stations over"
                " the run (thesis Fig. 6.6), at the sampled speed nearest each sweep's critical speed, and at the"
                " design speed 100 m/s for scale.")
+    # a supercritical speed for contrast: the first sampled 30 % above the critical speed
     sup = next((c for c in main.cases if speed(c) >= 1.3 * main.peak_mid[0]), None) if main.resolved else None
-    sec.figure(fig_time([*(c for c in crit[:1]), *([var["undamped"].peak_case] if "undamped" in var and
-                                                   var["undamped"].resolved else []), sup],
-                        fd / "time_critical.png", "Dynamic heave at midspan and near the right support"),
+    undamped = [var["undamped"].peak_case] if "undamped" in var and var["undamped"].resolved else []
+    sec.figure(fig_time([*crit[:1], *undamped, sup], fd / "time_critical.png",
+                        "Dynamic heave at midspan and near the right support"),
                "Dynamic heave at midspan and at the 0.9 L monitor at the critical speed (with 2 % damping and"
                " without) and at a supercritical speed; grey: the car on the tunnel (leading wheel in, last wheel"
                " out); dot: the largest value of the record.")
 
+
+def build(ctx: Context) -> Section:
+    sec = Section(title="Critical speed (thesis Section 6.2, Figs. 6.2-6.6, eqs. 6.2, 6.3)")
+    sec.intro = INTRO
+    sw = sweeps(ctx.cases)
+    main = _main(sw)
+    if main is None:
+        sec.answers.append("No finished case: nothing to report.")
+        return sec
+    fd = ctx.figdir
+    sps = spacing_sweeps(sw, main)
+    lns = length_sweeps(sw, main)
+    var = variants(sw, main)
+    _figures_main(sec, main, fd)
+    if len(sps) > 1:
+        _figures_spacing(sec, sps, fd)
+    if len(lns) > 1:
+        _figures_lengths(sec, lns, main, fd)
+    if var:
+        _figures_variants(sec, var, main, fd)
+    _figures_critical(sec, main, sps, var, fd)
     sec.tables.append(_sweep_table(sw, main))
     sec.tables.append(_speed_table(main))
     if "undamped" in var:
@@ -771,132 +788,210 @@ def _after_exit_from(s: Sweep) -> float | None:
     return v
 
 
+def _row_critical_speed(main: Sweep, vu: float | None) -> list[str] | None:
+    """The simulated critical speed (the thesis' Fig. 6.3), or why it is not resolved."""
+    v = main.peak_mid[0] if main.resolved else None
+    speeds = [speed(c) for c in main.cases]
+    if v is None:
+        if not main.peak_mid:
+            return None
+        return ["critical speed: the speed of the largest midspan heave", "~300 m/s (Fig. 6.3, Section 6.2)",
+                f"not resolved: the largest sample is at the end of the range ({main.peak_mid[0]:g} m/s)", "-",
+                "sample more speeds."]
+    return [f"critical speed: the speed of the largest midspan heave ({main.name}, moving load, still"
+            " water)", "~300 m/s (Fig. 6.3, Section 6.2)",
+            f"{v:.0f} m/s, largest {main.peak_mid[1] * 1e3:.3f} mm; within 2 % of it from"
+            f" {main.band[0]:.0f} to {main.band[1]:.0f} m/s ({len(speeds)} speeds from {min(speeds):g} to"
+            f" {max(speeds):g} m/s)" + (f"; without structural damping {vu:.0f} m/s" if vu else ""),
+            cm.pct(v, THESIS["v_cr"]) + (f" (undamped {cm.pct(vu, THESIS['v_cr'])})" if vu else ""),
+            "agrees within the thesis' 'around 300 m/s' and the breadth of the peak. Both are a modal hinged"
+            " beam with 10 heave modes on the same cables; this model's 2 % modal damping (the thesis has"
+            " none, docs/tunnel-model.md item 7) moves the peak" +
+            (f" from {vu:.0f} m/s (undamped) down to {v:.0f} m/s: see the damping row" if vu else "") + "."]
+
+
+def _row_eq62(main: Sweep, v: float | None, wet: dict, st: dict) -> list[str]:
+    """Eq. 6.2's lowest mode with both masses against the simulated critical speed."""
+    return ["lowest critical speed of eq. 6.2 over the modes (Fig. 6.2)",
+            "'in line with' the simulated ~300 m/s (Section 6.2)",
+            f"{wet['eq62_min']:.0f} m/s (mode n = {wet['eq62_n']}) with m + m_a = {wet['m']:.4g} kg/m;"
+            f" {st['eq62_min']:.0f} m/s (n = {st['eq62_n']}) with the structural m = {st['m']:.4g} kg/m",
+            f"{cm.pct(wet['eq62_min'], THESIS['v_cr'])} (m + m_a), {cm.pct(st['eq62_min'], THESIS['v_cr'])}"
+            " (structural m) from 300 m/s" + (f"; the simulated peak is {cm.pct(v, wet['eq62_min'])} from"
+                                              " eq. 6.2 with m + m_a" if v else ""),
+            "in line only with the added mass included: eq. 6.2 equates the load's passage frequency"
+            " n π V / L with the natural frequencies, and the heave modes carry m + m_a (Section 2.4.4; the"
+            " model's wet frequencies, Table 5.5). With the structural mass alone (the thesis' m as"
+            f" printed) the lowest speed is {cm.pct(st['eq62_min'], wet['eq62_min'])} higher, far from"
+            " any simulated peak: the thesis' Fig. 6.2 is in line with its 300 m/s only with the wet mass,"
+            " as its wet natural frequencies (Table 5.5, eq. 4.9) carry it."]
+
+
+def _row_design_speeds(main: Sweep, wet: dict) -> list[str]:
+    at100 = main.value_at(100.0)
+    qs = main.closed.get("quasi_static_modal")
+    return ["design speeds against the critical speeds of eq. 6.2 (Fig. 6.2)",
+            "V_cr,n always above the design speed: no resonance expected (Section 6.2)",
+            f"lowest V_cr,n {wet['eq62_min']:.0f} m/s = {wet['eq62_min'] / 100.0:.1f} x 100 m/s"
+            f" ({wet['eq62_min'] / 50.0:.1f} x 50 m/s)" +
+            (f"; simulated midspan heave at 100 m/s {at100 * 1e3:.3f} mm = {at100 / qs:.2f} x the"
+             f" quasi-static {qs * 1e3:.3f} mm" + (f", {at100 / main.peak_mid[1] * 100:.0f} % of the peak"
+                                                    if main.peak_mid else "") if at100 and qs else ""),
+            "-",
+            "agrees: both design speeds lie far below every modal critical speed; the response at"
+            " 100 m/s is close to the quasi-static deflection under the car (the ratio: the free vibration"
+            " the passage adds, and BOES against the smeared closed form), far below the resonant peak."]
+
+
+def _row_eq63(main: Sweep, v: float, wet: dict, st: dict) -> list[str]:
+    rw, rs = wet["eq63"] / v - 1, st["eq63"] / v - 1
+    lam = 2 * math.pi / critical_wavenumber(main.closed["kf"], main.closed["EI"])
+    return ["eq. 6.3 (Graff, infinite beam) against the simulated critical speed",
+            "'predicts a velocity which is 30 % higher than the corresponding simulation' (Section 6.2)",
+            f"{wet['eq63']:.0f} m/s with m + m_a ({rw * 100:+.0f} % from the simulated {v:.0f} m/s);"
+            f" {st['eq63']:.0f} m/s with the structural m ({rs * 100:+.0f} %)",
+            f"{rw * 100 - 30:+.0f} points (m + m_a), {rs * 100 - 30:+.0f} points (structural m)",
+            "eq. 6.3 is eq. 6.2 minimised over a continuous wavenumber (k = (k_f/EI)^(1/4), a wavelength"
+            f" of {lam:.0f} m): with the same m it lies at or just below eq. 6.2's lowest mode, so the"
+            " thesis cannot have eq. 6.2 'in line' with its simulation and eq. 6.3 '30 % higher' with one"
+            " mass: a thesis inconsistency. Its '30 % higher' fits eq. 6.3 with the structural mass (ρA"
+            " of the section, as eq. 6.3 defines it), which leaves out the water the tube carries; with"
+            " m + m_a eq. 6.3 meets this model's finite-beam peak, so the finite beam's critical speed is"
+            " not below the infinite beam's, as Dimitrovová and Rodrigues state and the thesis disputes."]
+
+
+def _boes_boef_pairs(sps: list[Sweep]) -> list[tuple[float, Sweep, Sweep, tuple[float, float]]]:
+    """(station spacing, BOES sweep, BOEF sweep, _gap of BOEF to BOES) per spacing run on both."""
+    pairs = [(h, *_pair(sps, h)) for h in sorted({s.key[2] for s in sps})]
+    return [(h, a, b, _gap(a, b)) for h, a, b in pairs if a is not None and b is not None and _gap(a, b)]
+
+
+def _vcr_cell(s: Sweep) -> str:
+    return f"{s.peak_mid[0]:.0f}" if s.resolved else "-"
+
+
+def _within_band(x: Sweep, y: Sweep) -> bool:
+    """y's critical speed lies inside x's 2 % band."""
+    return bool(x.band and x.resolved and y.resolved and x.band[0] <= y.peak_mid[0] <= x.band[1])
+
+
+def _row_boes_boef(main: Sweep, pairs) -> list[str]:
+    """BOES against BOEF per spacing (Fig. 6.4): how far the curves and the critical speeds
+    differ, and where K_v passes Sato's bound."""
+    txt = "; ".join(f"s = {2 * h:g} m: critical speed BOES {_vcr_cell(a)} / BOEF {_vcr_cell(b)} m/s, BOEF"
+                    f" {g[0] * 100:+.0f} to {g[1] * 100:+.0f} % of BOES (K_v {_f(a.closed.get('Kv'), '.3f')})"
+                    for h, a, b, g in pairs)
+    worst = max(pairs, key=lambda p: max(abs(p[3][0]), abs(p[3][1])))
+    kv_over = [p for p in pairs if (p[1].closed.get("Kv") or 0) > THESIS["sato_Kv_max"]]
+    # the smeared foundation's share of the stations' stiffness: n stations, one every h, over L
+    n_st = calc(main.cases[0], "cables.n_stations_calc")
+    share = n_st * main.key[2] / main.key[1] if n_st else None
+    both = [2 * h for h, a, b, _ in pairs if _within_band(a, b) and _within_band(b, a)]
+    one = [2 * h for h, a, b, _ in pairs if (_within_band(a, b) or _within_band(b, a)) and 2 * h not in both]
+    dv = [abs(a.peak_mid[0] - b.peak_mid[0]) for _, a, b, _ in pairs if a.resolved and b.resolved]
+    return ["BOES against BOEF (Fig. 6.4)",
+            "the lines 'find almost perfect overlap'; K_v below Sato's 0.05 for every spacing (Section 6.2)",
+            txt, f"largest gap {max(abs(worst[3][0]), abs(worst[3][1])) * 100:.0f} % (s = {2 * worst[0]:g} m)"
+            + (f"; critical speeds up to {max(dv):.0f} m/s apart" if dv else ""),
+            "the same curves up to a near-constant factor: the BOEF's k_f = Σ K_s / L spreads the"
+            + (f" {n_st:.0f} stations over L, {share * 100:.0f} % of the stiffness the BOES has in the"
+               f" interior (a station every {main.key[2]:g} m), so its quasi-static deflection, ∝"
+               " k_f^(-3/4), is a few per cent larger" if share else " stations over L")
+            + ". The peaks are broad and flat, so the speed of the largest sample moves between the"
+            " models by more than the curves do"
+            + (f": each model's critical speed lies within the other's 2 % band at s ="
+               f" {', '.join(f'{x:g}' for x in both)} m" if both else "")
+            + (f"{'; ' if both else ': '}one within the other's at s = {', '.join(f'{x:g}' for x in one)} m"
+               " (a curve with two humps of nearly equal height)" if one else "")
+            + (f". At s = {', '.join(f'{2 * p[0]:g}' for p in kv_over)} m K_v exceeds Sato's 0.05"
+               " (K_v = k_v h³ / 24 EI grows with the cube of the spacing), which the thesis says none of"
+               " its spacings does" + ("; the curves separate most there, as Sato's bound predicts"
+                                       if worst in kv_over else "") if kv_over else "") + "."]
+
+
+def _row_spacing(boes: list[Sweep]) -> list[str]:
+    """The critical speed against the spacing (BOES, more than one spacing) beside eq. 6.3's scaling."""
+    a, b = boes[0], boes[-1]
+    sim, g = b.peak_mid[0] / a.peak_mid[0], b.closed["wet"]["eq63"] / a.closed["wet"]["eq63"]
+    mono = all(x.peak_mid[0] > y.peak_mid[0] for x, y in zip(boes, boes[1:]))
+    return ["critical speed against the cable spacing (Fig. 6.4, eq. 6.3)",
+            "decreases as the spacing grows, following eq. 6.3 (Section 6.2)",
+            ", ".join(f"s = {2 * s.key[2]:g} m: {s.peak_mid[0]:.0f} m/s"
+                      f" (eq. 6.3 {s.closed['wet']['eq63']:.0f})" for s in boes)
+            + f"; {2 * b.key[2]:g} m against {2 * a.key[2]:g} m: simulated x{sim:.3f},"
+            f" eq. 6.3 x{g:.3f}", f"{cm.pct(sim, g)} on the ratio",
+            ("agrees" if mono else "differs") + ": " + ("the critical speed falls monotonically with the"
+            " spacing, " if mono else "the critical speed does not fall monotonically, ") +
+            "as eq. 6.3's k_f^(1/4) says (k_f ∝ 1/s); the finite beam follows the infinite beam's scaling"
+            " within the breadth of its peaks (the table's 2 % bands)."]
+
+
+def _row_lengths(lns: list[Sweep]) -> list[str]:
+    vs = [s.peak_mid[0] for s in lns]
+    pk_grows = all(x.peak_mid[1] < y.peak_mid[1] for x, y in zip(lns, lns[1:]))
+    return ["critical speed against the tunnel length at the same spacing (Fig. 6.5)",
+            "always at ~300 m/s for every length, spacing 100 m (Section 6.2)",
+            ", ".join(f"L = {s.key[1]:g} m: {s.peak_mid[0]:.0f} m/s (within 2 % from {s.band[0]:.0f} to"
+                      f" {s.band[1]:.0f}; peak {s.peak_mid[1] * 1e3:.2f} mm)" for s in lns),
+            f"spread {(max(vs) - min(vs)) / np.mean(vs) * 100:.1f} % of the mean",
+            "agrees: the critical speed is a property of the section and the foundation (eq. 6.3 has no L)."
+            + (" The length sets how long the load drives the resonance: the peak grows with L while its"
+               " speed stays." if pk_grows else "") + " The shortest tunnel's lowest modes sample the"
+            " wavenumber axis coarsely (π/L), which widens and shifts its peak a little."]
+
+
+def _row_modes(main: Sweep, s: Sweep, g: tuple[float, float]) -> list[str]:
+    """The main sweep against the one with 30 modes per field."""
+    return ["sensitivity: 30 modes per field (1 ms substeps) instead of 10",
+            "10 modes per field (Table 5.5)",
+            f"critical speed {s.peak_mid[0]:.0f} against {main.peak_mid[0]:.0f} m/s; peak"
+            f" {s.peak_mid[1] * 1e3:.3f} against {main.peak_mid[1] * 1e3:.3f} mm; curves"
+            f" {g[0] * 100:+.1f} to {g[1] * 100:+.1f} %",
+            f"{cm.pct(s.peak_mid[0], main.peak_mid[0])} (speed), {cm.pct(s.peak_mid[1], main.peak_mid[1])}"
+            " (peak)",
+            "converged: the thesis' 10 modes resolve the critical wavelength"
+            f" ({2 * math.pi / critical_wavenumber(main.closed['kf'], main.closed['EI']):.0f} m; the"
+            " 10th mode's is 200 m), so 30 modes change the curve by no more than shown."]
+
+
+def _row_undamped(main: Sweep, s: Sweep, g: tuple[float, float]) -> list[str]:
+    """The main sweep against the one without structural damping."""
+    late = [speed(c) for c in s.cases if _when(cm.value(c, "midspan.w_z.t_dynamic_max"),
+                                               derived(c)["t_exit"], 0.0) == "after"]
+    return ["sensitivity: no structural damping (the thesis' model)",
+            "no structural damping (the thesis gives none: docs/tunnel-model.md item 7)",
+            f"critical speed {s.peak_mid[0]:.0f} against {main.peak_mid[0]:.0f} m/s with 2 %; peak"
+            f" {s.peak_mid[1] * 1e3:.3f} against {main.peak_mid[1] * 1e3:.3f} mm; curves"
+            f" {g[0] * 100:+.0f} to {g[1] * 100:+.0f} %",
+            f"{cm.pct(s.peak_mid[0], main.peak_mid[0])} (speed), {cm.pct(s.peak_mid[1], main.peak_mid[1])}"
+            " (peak)",
+            "without damping the free vibration the load leaves behind does not decay, and from"
+            + (f" {min(late):g} m/s" if late else " the peak") + " on the midspan maximum occurs"
+            " after the car has left: the maximum over the record then grows most above the resonance"
+            " and the peak moves up, bracketing the thesis' 300 m/s between the two. Undamped, that"
+            " maximum can still grow with the record's length (the free modes' contributions keep"
+            " adding up at times the record decides; here 6 s after the exit); the 2 % of this model"
+            " makes it definite."]
+
+
 def comparison(main: Sweep, sps: list[Sweep], lns: list[Sweep], var: dict[str, Sweep]) -> list[list[str]]:
-    rows: list[list[str]] = []
     wet, st = main.closed.get("wet") or {}, main.closed.get("structural") or {}
     v = main.peak_mid[0] if main.resolved else None
     und = var.get("undamped")
     vu = und.peak_mid[0] if und is not None and und.resolved else None
-    speeds = [speed(c) for c in main.cases]
-    if v is not None:
-        rows.append([f"critical speed: the speed of the largest midspan heave ({main.name}, moving load, still"
-                     " water)", "~300 m/s (Fig. 6.3, Section 6.2)",
-                     f"{v:.0f} m/s, largest {main.peak_mid[1] * 1e3:.3f} mm; within 2 % of it from"
-                     f" {main.band[0]:.0f} to {main.band[1]:.0f} m/s ({len(speeds)} speeds from {min(speeds):g} to"
-                     f" {max(speeds):g} m/s)" + (f"; without structural damping {vu:.0f} m/s" if vu else ""),
-                     cm.pct(v, THESIS["v_cr"]) + (f" (undamped {cm.pct(vu, THESIS['v_cr'])})" if vu else ""),
-                     "agrees within the thesis' 'around 300 m/s' and the breadth of the peak. Both are a modal hinged"
-                     " beam with 10 heave modes on the same cables; this model's 2 % modal damping (the thesis has"
-                     " none, docs/tunnel-model.md item 7) moves the peak" +
-                     (f" from {vu:.0f} m/s (undamped) down to {v:.0f} m/s: see the damping row" if vu else "") + "."])
-    elif main.peak_mid:
-        rows.append(["critical speed: the speed of the largest midspan heave", "~300 m/s (Fig. 6.3, Section 6.2)",
-                     f"not resolved: the largest sample is at the end of the range ({main.peak_mid[0]:g} m/s)", "-",
-                     "sample more speeds."])
+    rows = [_row_critical_speed(main, vu)]
     if wet and st:
-        rows.append(["lowest critical speed of eq. 6.2 over the modes (Fig. 6.2)",
-                     "'in line with' the simulated ~300 m/s (Section 6.2)",
-                     f"{wet['eq62_min']:.0f} m/s (mode n = {wet['eq62_n']}) with m + m_a = {wet['m']:.4g} kg/m;"
-                     f" {st['eq62_min']:.0f} m/s (n = {st['eq62_n']}) with the structural m = {st['m']:.4g} kg/m",
-                     f"{cm.pct(wet['eq62_min'], THESIS['v_cr'])} (m + m_a), {cm.pct(st['eq62_min'], THESIS['v_cr'])}"
-                     " (structural m) from 300 m/s" + (f"; the simulated peak is {cm.pct(v, wet['eq62_min'])} from"
-                                                       " eq. 6.2 with m + m_a" if v else ""),
-                     "in line only with the added mass included: eq. 6.2 equates the load's passage frequency"
-                     " n π V / L with the natural frequencies, and the heave modes carry m + m_a (Section 2.4.4; the"
-                     " model's wet frequencies, Table 5.5). With the structural mass alone (the thesis' m as"
-                     f" printed) the lowest speed is {cm.pct(st['eq62_min'], wet['eq62_min'])} higher, far from"
-                     " any simulated peak: the thesis' Fig. 6.2 is in line with its 300 m/s only with the wet mass,"
-                     " as its wet natural frequencies (Table 5.5, eq. 4.9) carry it."])
-        at100 = main.value_at(100.0)
-        qs = main.closed.get("quasi_static_modal")
-        rows.append(["design speeds against the critical speeds of eq. 6.2 (Fig. 6.2)",
-                     "V_cr,n always above the design speed: no resonance expected (Section 6.2)",
-                     f"lowest V_cr,n {wet['eq62_min']:.0f} m/s = {wet['eq62_min'] / 100.0:.1f} x 100 m/s"
-                     f" ({wet['eq62_min'] / 50.0:.1f} x 50 m/s)" +
-                     (f"; simulated midspan heave at 100 m/s {at100 * 1e3:.3f} mm = {at100 / qs:.2f} x the"
-                      f" quasi-static {qs * 1e3:.3f} mm" + (f", {at100 / main.peak_mid[1] * 100:.0f} % of the peak"
-                                                             if main.peak_mid else "") if at100 and qs else ""),
-                     "-",
-                     "agrees: both design speeds lie far below every modal critical speed; the response at"
-                     " 100 m/s is close to the quasi-static deflection under the car (the ratio: the free vibration"
-                     " the passage adds, and BOES against the smeared closed form), far below the resonant peak."])
+        rows += [_row_eq62(main, v, wet, st), _row_design_speeds(main, wet)]
     if wet and st and v:
-        rw, rs = wet["eq63"] / v - 1, st["eq63"] / v - 1
-        lam = 2 * math.pi / critical_wavenumber(main.closed["kf"], main.closed["EI"])
-        rows.append(["eq. 6.3 (Graff, infinite beam) against the simulated critical speed",
-                     "'predicts a velocity which is 30 % higher than the corresponding simulation' (Section 6.2)",
-                     f"{wet['eq63']:.0f} m/s with m + m_a ({rw * 100:+.0f} % from the simulated {v:.0f} m/s);"
-                     f" {st['eq63']:.0f} m/s with the structural m ({rs * 100:+.0f} %)",
-                     f"{rw * 100 - 30:+.0f} points (m + m_a), {rs * 100 - 30:+.0f} points (structural m)",
-                     "eq. 6.3 is eq. 6.2 minimised over a continuous wavenumber (k = (k_f/EI)^(1/4), a wavelength"
-                     f" of {lam:.0f} m): with the same m it lies at or just below eq. 6.2's lowest mode, so the"
-                     " thesis cannot have eq. 6.2 'in line' with its simulation and eq. 6.3 '30 % higher' with one"
-                     " mass: a thesis inconsistency. Its '30 % higher' fits eq. 6.3 with the structural mass (ρA"
-                     " of the section, as eq. 6.3 defines it), which leaves out the water the tube carries; with"
-                     " m + m_a eq. 6.3 meets this model's finite-beam peak, so the finite beam's critical speed is"
-                     " not below the infinite beam's, as Dimitrovová and Rodrigues state and the thesis disputes."])
-    # BOES and BOEF
-    pairs = [(h, *_pair(sps, h)) for h in sorted({s.key[2] for s in sps})]
-    pairs = [(h, a, b, _gap(a, b)) for h, a, b in pairs if a is not None and b is not None and _gap(a, b)]
+        rows.append(_row_eq63(main, v, wet, st))
+    pairs = _boes_boef_pairs(sps)
     if pairs:
-        def pk(s):
-            return f"{s.peak_mid[0]:.0f}" if s.resolved else "-"
-        txt = "; ".join(f"s = {2 * h:g} m: critical speed BOES {pk(a)} / BOEF {pk(b)} m/s, BOEF {g[0] * 100:+.0f} to"
-                        f" {g[1] * 100:+.0f} % of BOES (K_v {_f(a.closed.get('Kv'), '.3f')})" for h, a, b, g in pairs)
-        worst = max(pairs, key=lambda p: max(abs(p[3][0]), abs(p[3][1])))
-        kv_over = [p for p in pairs if (p[1].closed.get("Kv") or 0) > THESIS["sato_Kv_max"]]
-        n_st = calc(main.cases[0], "cables.n_stations_calc")
-        share = n_st * main.key[2] / main.key[1] if n_st else None
-        def within(x: Sweep, y: Sweep) -> bool:  # y's critical speed inside x's 2 % band
-            return bool(x.band and x.resolved and y.resolved and x.band[0] <= y.peak_mid[0] <= x.band[1])
-        both = [2 * h for h, a, b, _ in pairs if within(a, b) and within(b, a)]
-        one = [2 * h for h, a, b, _ in pairs if (within(a, b) or within(b, a)) and 2 * h not in both]
-        dv = [abs(a.peak_mid[0] - b.peak_mid[0]) for _, a, b, _ in pairs if a.resolved and b.resolved]
-        rows.append(["BOES against BOEF (Fig. 6.4)",
-                     "the lines 'find almost perfect overlap'; K_v below Sato's 0.05 for every spacing (Section 6.2)",
-                     txt, f"largest gap {max(abs(worst[3][0]), abs(worst[3][1])) * 100:.0f} % (s = {2 * worst[0]:g} m)"
-                     + (f"; critical speeds up to {max(dv):.0f} m/s apart" if dv else ""),
-                     "the same curves up to a near-constant factor: the BOEF's k_f = Σ K_s / L spreads the"
-                     + (f" {n_st:.0f} stations over L, {share * 100:.0f} % of the stiffness the BOES has in the"
-                        f" interior (a station every {main.key[2]:g} m), so its quasi-static deflection, ∝"
-                        " k_f^(-3/4), is a few per cent larger" if share else " stations over L")
-                     + ". The peaks are broad and flat, so the speed of the largest sample moves between the"
-                     " models by more than the curves do"
-                     + (f": each model's critical speed lies within the other's 2 % band at s ="
-                        f" {', '.join(f'{x:g}' for x in both)} m" if both else "")
-                     + (f"{'; ' if both else ': '}one within the other's at s = {', '.join(f'{x:g}' for x in one)} m"
-                        " (a curve with two humps of nearly equal height)" if one else "")
-                     + (f". At s = {', '.join(f'{2 * p[0]:g}' for p in kv_over)} m K_v exceeds Sato's 0.05"
-                        " (K_v = k_v h³ / 24 EI grows with the cube of the spacing), which the thesis says none of"
-                        " its spacings does" + ("; the curves separate most there, as Sato's bound predicts"
-                                                if worst in kv_over else "") if kv_over else "") + "."])
+        rows.append(_row_boes_boef(main, pairs))
     boes = [s for s in sps if s.key[0] == "BOES" and s.resolved and "wet" in s.closed]
     if len(boes) > 1:
-        a, b = boes[0], boes[-1]
-        sim, g = b.peak_mid[0] / a.peak_mid[0], b.closed["wet"]["eq63"] / a.closed["wet"]["eq63"]
-        mono = all(x.peak_mid[0] > y.peak_mid[0] for x, y in zip(boes, boes[1:]))
-        rows.append(["critical speed against the cable spacing (Fig. 6.4, eq. 6.3)",
-                     "decreases as the spacing grows, following eq. 6.3 (Section 6.2)",
-                     ", ".join(f"s = {2 * s.key[2]:g} m: {s.peak_mid[0]:.0f} m/s"
-                               f" (eq. 6.3 {s.closed['wet']['eq63']:.0f})" for s in boes)
-                     + f"; {2 * b.key[2]:g} m against {2 * a.key[2]:g} m: simulated x{sim:.3f},"
-                     f" eq. 6.3 x{g:.3f}", f"{cm.pct(sim, g)} on the ratio",
-                     ("agrees" if mono else "differs") + ": " + ("the critical speed falls monotonically with the"
-                     " spacing, " if mono else "the critical speed does not fall monotonically, ") +
-                     "as eq. 6.3's k_f^(1/4) says (k_f ∝ 1/s); the finite beam follows the infinite beam's scaling"
-                     " within the breadth of its peaks (the table's 2 % bands)."])
+        rows.append(_row_spacing(boes))
     if len(lns) > 1 and all(s.resolved for s in lns):
-        vs = [s.peak_mid[0] for s in lns]
-        pk_grows = all(x.peak_mid[1] < y.peak_mid[1] for x, y in zip(lns, lns[1:]))
-        rows.append(["critical speed against the tunnel length at the same spacing (Fig. 6.5)",
-                     "always at ~300 m/s for every length, spacing 100 m (Section 6.2)",
-                     ", ".join(f"L = {s.key[1]:g} m: {s.peak_mid[0]:.0f} m/s (within 2 % from {s.band[0]:.0f} to"
-                               f" {s.band[1]:.0f}; peak {s.peak_mid[1] * 1e3:.2f} mm)" for s in lns),
-                     f"spread {(max(vs) - min(vs)) / np.mean(vs) * 100:.1f} % of the mean",
-                     "agrees: the critical speed is a property of the section and the foundation (eq. 6.3 has no L)."
-                     + (" The length sets how long the load drives the resonance: the peak grows with L while its"
-                        " speed stays." if pk_grows else "") + " The shortest tunnel's lowest modes sample the"
-                     " wavenumber axis coarsely (π/L), which widens and shifts its peak a little."])
+        rows.append(_row_lengths(lns))
     if v is not None:
         rows.append(_where_row(main, und))
     for k, s in var.items():
@@ -904,34 +999,10 @@ def comparison(main: Sweep, sps: list[Sweep], lns: list[Sweep], var: dict[str, S
             continue
         g = _gap(main, s)
         if k == "modes":
-            rows.append(["sensitivity: 30 modes per field (1 ms substeps) instead of 10",
-                         "10 modes per field (Table 5.5)",
-                         f"critical speed {s.peak_mid[0]:.0f} against {main.peak_mid[0]:.0f} m/s; peak"
-                         f" {s.peak_mid[1] * 1e3:.3f} against {main.peak_mid[1] * 1e3:.3f} mm; curves"
-                         f" {g[0] * 100:+.1f} to {g[1] * 100:+.1f} %",
-                         f"{cm.pct(s.peak_mid[0], main.peak_mid[0])} (speed), {cm.pct(s.peak_mid[1], main.peak_mid[1])}"
-                         " (peak)",
-                         "converged: the thesis' 10 modes resolve the critical wavelength"
-                         f" ({2 * math.pi / critical_wavenumber(main.closed['kf'], main.closed['EI']):.0f} m; the"
-                         " 10th mode's is 200 m), so 30 modes change the curve by no more than shown."])
+            rows.append(_row_modes(main, s, g))
         else:
-            late = [speed(c) for c in s.cases if _when(cm.value(c, "midspan.w_z.t_dynamic_max"),
-                                                       derived(c)["t_exit"], 0.0) == "after"]
-            rows.append(["sensitivity: no structural damping (the thesis' model)",
-                         "no structural damping (the thesis gives none: docs/tunnel-model.md item 7)",
-                         f"critical speed {s.peak_mid[0]:.0f} against {main.peak_mid[0]:.0f} m/s with 2 %; peak"
-                         f" {s.peak_mid[1] * 1e3:.3f} against {main.peak_mid[1] * 1e3:.3f} mm; curves"
-                         f" {g[0] * 100:+.0f} to {g[1] * 100:+.0f} %",
-                         f"{cm.pct(s.peak_mid[0], main.peak_mid[0])} (speed), {cm.pct(s.peak_mid[1], main.peak_mid[1])}"
-                         " (peak)",
-                         "without damping the free vibration the load leaves behind does not decay, and from"
-                         + (f" {min(late):g} m/s" if late else " the peak") + " on the midspan maximum occurs"
-                         " after the car has left: the maximum over the record then grows most above the resonance"
-                         " and the peak moves up, bracketing the thesis' 300 m/s between the two. Undamped, that"
-                         " maximum can still grow with the record's length (the free modes' contributions keep"
-                         " adding up at times the record decides; here 6 s after the exit); the 2 % of this model"
-                         " makes it definite."])
-    return rows
+            rows.append(_row_undamped(main, s, g))
+    return [r for r in rows if r is not None]
 
 
 def _when(t: float | None, t_exit: float | None, tol: float = 0.05) -> str:
@@ -942,7 +1013,8 @@ def _when(t: float | None, t_exit: float | None, tol: float = 0.05) -> str:
 
 
 def _where_row(main: Sweep, und: Sweep | None) -> list[str]:
-    def one(s: Sweep) -> tuple[str, bool, bool]:
+    def one(s: Sweep) -> tuple[str, bool, str, float | None]:
+        """(text, maximum in the right quarter, when against the exit, after-exit-from speed)."""
         pc = s.peak_case
         d = derived(pc)
         r = d["right"]

@@ -31,6 +31,9 @@ THESIS = {"twist_difference": 0.05, "twist_order": 1e-5, "R_ext": 9.0, "twist_sh
 # What a case is
 # --------------------------------------------------------------------------------------
 
+# The vehicle and tunnel facts every moving-vehicle section reads (sections.common).
+n_cars, speed, length = cm.n_cars, cm.car_speed, cm.tunnel_length
+
 
 def _params(c) -> dict[str, Any]:
     return (((c.config.get("vehicles") or {}).get("car") or {}).get("parameters")) or {}
@@ -44,35 +47,17 @@ def rail(c) -> str:
     return str((c.config.get("track") or {}).get("irregularity", "none"))
 
 
-def n_cars(c) -> int:
-    return len((c.figures.get("cars") or {})) or int(c.values.get("train") or 1)
-
-
-def speed(c) -> float | None:
-    car = next(iter((c.figures.get("cars") or {}).values()), {})
-    v = car.get("speed_m_s")
-    if v is None:
-        v = c.values.get("speed")
-        v = v[0] if isinstance(v, list) else v
-    return None if v is None else abs(float(v))
-
-
-def length(c) -> float:
-    return float((c.config.get("resolved") or {}).get("length_m") or c.config.get("tunnel", {}).get("length") or 1000.0)
-
-
 def entry(c) -> float:
     w = cm.window(c)
     return w[0] if w else 0.0
 
 
 def static_wheel_load(c) -> float | None:
-    car = next(iter((c.summary.get("cars") or {}).values()), {})
-    return cm._num((car.get("calculated") or {}).get("static_wheel_load"))
+    return cm.first_car_calculated(c, "static_wheel_load")
 
 
 def outer_radius(c) -> float | None:
-    d = cm._num((((c.summary.get("tunnel") or {}).get("calculated")) or {}).get("section.outer_diameter"))
+    d = cm.tunnel_calculated(c, "section.outer_diameter")
     return None if d is None else d / 2
 
 
@@ -88,6 +73,10 @@ def dynamic(c, q: str) -> tuple[np.ndarray, np.ndarray] | None:
 
 def train_name(n: int) -> str:
     return "one car" if n == 1 else f"{n}-car train"
+
+
+def model_name(c) -> str:
+    return MODEL_NAMES.get(model(c), model(c))
 
 
 # --------------------------------------------------------------------------------------
@@ -106,8 +95,32 @@ def torsion_thesis(c) -> bool:
 
 
 def _family(c) -> tuple:
+    """What a case shares with the moving load it is compared with."""
     w = static_wheel_load(c)
     return (rail(c), n_cars(c), speed(c), torsion_thesis(c), None if w is None else round(w))
+
+
+def _aligned(c, r, q: str) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None:
+    """(t, y, t_ref, y_ref): the dynamic midspan q of case c and of its reference r, both
+    cut to the shorter record."""
+    a, b = dynamic(c, q), dynamic(r, q)
+    if a is None or b is None:
+        return None
+    n = min(len(a[1]), len(b[1]))
+    return a[0][:n], a[1][:n], b[0][:n], b[1][:n]
+
+
+def _history_difference(c, r, q: str) -> float | None:
+    """max |y - y_ref| / max |y_ref| over the whole record; None unless both records
+    share a time axis (a point-by-point difference means nothing otherwise)."""
+    al = _aligned(c, r, q)
+    if al is None:
+        return None
+    t, y, t_ref, y_ref = al
+    if not len(t) or not np.allclose(t, t_ref, atol=1e-9):
+        return None
+    top = float(np.max(np.abs(y_ref)))
+    return float(np.max(np.abs(y - y_ref))) / top if top > 0 else None
 
 
 def differences(cases) -> list[dict[str, Any]]:
@@ -124,15 +137,7 @@ def differences(cases) -> list[dict[str, Any]]:
             p, pr = _peak(c, q), (_peak(r, q) if r is not None else None)
             row[f"{q}_peak"] = p
             row[f"{q}_peak_rel"] = None if p is None or not pr else (p - pr) / pr
-            row[f"{q}_hist_rel"] = None
-            if r is not None and r is not c:
-                a, b = dynamic(c, q), dynamic(r, q)
-                if a is not None and b is not None:
-                    n = min(len(a[1]), len(b[1]))
-                    if n and np.allclose(a[0][:n], b[0][:n], atol=1e-9):
-                        top = float(np.max(np.abs(b[1][:n])))
-                        if top > 0:
-                            row[f"{q}_hist_rel"] = float(np.max(np.abs(a[1][:n] - b[1][:n]))) / top
+            row[f"{q}_hist_rel"] = _history_difference(c, r, q) if r is not None and r is not c else None
         R = outer_radius(c)
         row["twist_share"] = (row["phi_peak"] * R / row["w_z_peak"]
                               if R and row["phi_peak"] is not None and row["w_z_peak"] else None)
@@ -181,9 +186,8 @@ def quasi_static(c) -> dict[str, float] | None:
     phi(L/2) the same with the torque e W over GJ k_n^2 + k_f,phi, k_n = n pi / L, for
     every position of the train (the wheels 0, L_b, L_c, L_c + L_b behind each car's
     leading wheel, the cars car_length apart)."""
-    cal = ((c.summary.get("tunnel") or {}).get("calculated")) or {}
-    EI, GJ = cm._num(cal.get("section.EI")), cm._num(cal.get("section.GJ"))
-    kz, kp = cm._num(cal.get("foundation.kf_z")), cm._num(cal.get("foundation.kf_phi"))
+    EI, GJ, kz, kp = (cm.tunnel_calculated(c, k) for k in ("section.EI", "section.GJ", "foundation.kf_z",
+                                                            "foundation.kf_phi"))
     W = static_wheel_load(c)
     trains = c.config.get("trains") or [{}]
     track = int(trains[0].get("track", 1) or 1)
@@ -229,6 +233,16 @@ def _speeds(cases) -> list[float]:
     return sorted({speed(c) for c in cases if speed(c)})
 
 
+def _main_on_rail(cases, rail_kind: str) -> list:
+    """The finished main (not variant) cases on one rail."""
+    return [c for c in cases if c.ok and c.group != "variant" and rail(c) == rail_kind]
+
+
+def _model_index(m: str) -> int:
+    """A model's colour and line style number (unknown models after the four)."""
+    return MODELS.index(m) if m in MODELS else 4
+
+
 def _time_axis(ax, bottom: bool) -> None:
     ax.set_xlim(left=-2.0)
     ax.grid(alpha=0.3)
@@ -236,10 +250,30 @@ def _time_axis(ax, bottom: bool) -> None:
         ax.set_xlabel("time from the leading wheel's entry t - t_entry [s]")
 
 
+def _histories_panel(ax, sel, v: float, q: str, n: int, scale: float) -> None:
+    """Every model's dynamic midspan q of the n-car runs at speed v."""
+    for c in sel:
+        if speed(c) != v or n_cars(c) != n:
+            continue
+        d = dynamic(c, q)
+        if d is None:
+            continue
+        m = model(c)
+        i = _model_index(m)
+        # the moving load thick underneath: the other models lie on it
+        ax.plot(d[0], d[1] * scale, color=f"C{i}", lw=(2.6 if m == "moving_load" else 1.0),
+                ls=("-", "--", "-.", ":")[i % 4], label=MODEL_NAMES.get(m, m))
+    L = length(sel[0])
+    ax.axvline(L / v, color="0.4", lw=0.8, ls=":")
+    ax.annotate(f"L/V = {L / v:g} s", (L / v, 0.97), xycoords=("data", "axes fraction"), fontsize=7,
+                ha="left", va="top", color="0.3")
+    ax.axhline(0, color="0.6", lw=0.5)
+
+
 def fig_histories(cases, path: Path, rail_kind: str) -> Path | None:
     """Fig. 6.1 a-d: the dynamic midspan heave and twist of every model, one column per
     speed; rows: heave of one car, heave of the train, twist of one car, twist of the train."""
-    sel = [c for c in cases if c.ok and c.group != "variant" and rail(c) == rail_kind]
+    sel = _main_on_rail(cases, rail_kind)
     speeds = _speeds(sel)
     trains = sorted({n_cars(c) for c in sel})
     if not sel or not speeds:
@@ -253,21 +287,7 @@ def fig_histories(cases, path: Path, rail_kind: str) -> Path | None:
         for row, (q, n) in enumerate(rows):
             ax = axes[row, col]
             ylabel, scale = quant[q]
-            for c in sel:
-                if speed(c) != v or n_cars(c) != n:
-                    continue
-                d = dynamic(c, q)
-                if d is None:
-                    continue
-                m = model(c)
-                i = MODELS.index(m) if m in MODELS else 4
-                ax.plot(d[0], d[1] * scale, color=f"C{i}", lw=(2.6 if m == "moving_load" else 1.0),
-                        ls=("-", "--", "-.", ":")[i % 4], label=MODEL_NAMES.get(m, m))
-            L = length(sel[0])
-            ax.axvline(L / v, color="0.4", lw=0.8, ls=":")
-            ax.annotate(f"L/V = {L / v:g} s", (L / v, 0.97), xycoords=("data", "axes fraction"), fontsize=7,
-                        ha="left", va="top", color="0.3")
-            ax.axhline(0, color="0.6", lw=0.5)
+            _histories_panel(ax, sel, v, q, n, scale)
             ax.set_ylabel(f"{ylabel.replace(' at midspan', '')}\n{train_name(n)}", fontsize=8.5)
             if row == 0:
                 ax.set_title(f"V = {v:g} m/s", fontsize=9, loc="left")
@@ -280,10 +300,31 @@ def fig_histories(cases, path: Path, rail_kind: str) -> Path | None:
     return cm.save(fig, path)
 
 
+def _differences_panel(ax, sel, ref, v: float, q: str) -> bool:
+    """Each model's dynamic midspan q at speed v minus its moving load's; whether any was drawn."""
+    drawn = False
+    for c in sel:
+        r = ref.get((n_cars(c), speed(c)))
+        if speed(c) != v or r is None or r is c:
+            continue
+        al = _aligned(c, r, q)
+        if al is None:
+            continue
+        t, y, _, y_ref = al
+        top = float(np.max(np.abs(y_ref)))
+        if not top:
+            continue
+        i = _model_index(model(c))
+        ax.plot(t, (y - y_ref) / top * 100, color=f"C{i}", lw=1.0, ls=("-" if n_cars(c) == 1 else "--"),
+                label=f"{model_name(c)}, {train_name(n_cars(c))}")
+        drawn = True
+    return drawn
+
+
 def fig_differences(cases, path: Path, rail_kind: str) -> Path | None:
     """Each model's midspan heave and twist minus the moving load's (same rail, train and
     speed), in % of the moving load's largest value."""
-    sel = [c for c in cases if c.ok and c.group != "variant" and rail(c) == rail_kind]
+    sel = _main_on_rail(cases, rail_kind)
     ref = {(n_cars(c), speed(c)): c for c in sel if model(c) == "moving_load"}
     speeds = _speeds(sel)
     if not ref or not speeds:
@@ -294,23 +335,7 @@ def fig_differences(cases, path: Path, rail_kind: str) -> Path | None:
     for col, v in enumerate(speeds):
         for row, (q, ylabel, _) in enumerate(_QUANT):
             ax = axes[row, col]
-            for c in sel:
-                r = ref.get((n_cars(c), speed(c)))
-                if speed(c) != v or r is None or r is c:
-                    continue
-                a, b = dynamic(c, q), dynamic(r, q)
-                if a is None or b is None:
-                    continue
-                n = min(len(a[1]), len(b[1]))
-                top = float(np.max(np.abs(b[1][:n])))
-                if not top:
-                    continue
-                m = model(c)
-                i = MODELS.index(m) if m in MODELS else 4
-                ax.plot(a[0][:n], (a[1][:n] - b[1][:n]) / top * 100, color=f"C{i}", lw=1.0,
-                        ls=("-" if n_cars(c) == 1 else "--"),
-                        label=f"{MODEL_NAMES.get(m, m)}, {train_name(n_cars(c))}")
-                drawn = True
+            drawn = _differences_panel(ax, sel, ref, v, q) or drawn
             ax.axhline(0, color="0.6", lw=0.5)
             ax.set_ylabel(f"{ylabel.split(' [')[0]}: model - moving load\n[% of the moving load's peak]")
             if row == 0:
@@ -327,37 +352,367 @@ def fig_differences(cases, path: Path, rail_kind: str) -> Path | None:
     return cm.save(fig, path)
 
 
+def _figures(sec: Section, cases, figdir: Path, rails: list[str]) -> None:
+    for rk in rails:
+        tag = "smooth" if rk == "none" else "irregular"
+        sec.figure(fig_histories(cases, figdir / f"midspan_{tag}.png", rk),
+                   f"Midspan dynamic heave (mm) and twist (µrad) of the four vehicle models, one car and the 8-car"
+                   f" train, at 50 and 100 m/s, {RAIL_NAMES[rk]} (the thesis' Fig. 6.1 a-d, with one car and the"
+                   " train in separate rows so that both are readable). Dotted: the leading wheel's passage time"
+                   " L/V (eq. 6.1). The moving load is drawn thick; the other models lie on it.")
+        sec.figure(fig_differences(cases, figdir / f"difference_{tag}.png", rk),
+                   f"Each model's midspan heave and twist minus the moving load's, in % of the moving load's largest"
+                   f" value, {RAIL_NAMES[rk]} (solid: one car, dashed: the train).")
+
+
 # --------------------------------------------------------------------------------------
-# The section
+# Tables
 # --------------------------------------------------------------------------------------
 
 
-def _pc(x: float | None, fmt: str = "+.2f") -> str:
-    return "-" if x is None else f"{x * 100:{fmt}} %"
+_pc = cm.percent
 
 
 def _where(r: dict[str, Any] | None) -> str:
     if r is None:
         return "-"
     c = r["case"]
-    return f"{MODEL_NAMES.get(model(c), model(c))}, {train_name(n_cars(c))}, {speed(c):g} m/s"
+    return f"{model_name(c)}, {train_name(n_cars(c))}, {speed(c):g} m/s"
 
 
 def _torsion_f1(c) -> float | None:
-    return cm._num((((c.summary.get("tunnel") or {}).get("calculated")) or {}).get("torsion.frequency[1]"))
+    return cm.tunnel_calculated(c, "torsion.frequency[1]")
 
 
-def build(ctx: Context) -> Section:
-    cases = ctx.cases
-    sec = Section(title="Influence of the vehicle model (thesis Section 6.2, Fig. 6.1)")
-    ok = [c for c in cases if c.ok]
-    if not ok:
-        sec.intro = "No finished case: run the study first."
-        return sec
-    main = [c for c in ok if c.group != "variant"]
-    rails = [r for r in ("none", "harmonic") if any(rail(c) == r for c in main)]
+def _case_row(r: dict[str, Any]) -> list[str]:
+    c = r["case"]
+    cars = (c.figures.get("cars") or {}).values()
+    lo = [x.get("wheel_Fz_min_N") for x in cars if x.get("wheel_Fz_min_N") is not None]
+    hi = [x.get("wheel_Fz_max_N") for x in cars if x.get("wheel_Fz_max_N") is not None]
+    tpk = cm.value(c, "midspan.w_z.t_dynamic_max")
+    w = static_wheel_load(c)
+    return [c.label, RAIL_NAMES.get(rail(c), rail(c)), train_name(n_cars(c)), model_name(c), cm.f(speed(c), "g"),
+            cm.f(None if w is None else w / 1e3, ".3f"),
+            f"{min(lo) / 1e3:.1f} .. {max(hi) / 1e3:.1f}" if lo and hi else "-",
+            cm.scaled(r["w_z_peak"], 1e3, ".4f"),
+            cm.f(None if tpk is None else tpk - entry(c), ".2f"),
+            cm.scaled(r["phi_peak"], 1e6, ".4g"),
+            _pc(r["w_z_peak_rel"], "+.3f"), _pc(r["phi_peak_rel"]),
+            _pc(r["w_z_hist_rel"], ".3f"), _pc(r["phi_hist_rel"], ".2f"),
+            _pc(r["twist_share"], ".1f")]
+
+
+def case_table(rows):
+    hdr = ["case", "rail", "train", "model", "V [m/s]", "static wheel load [kN]", "wheel Fz range [kN]",
+           "heave peak [mm]", "at t - t_entry [s]", "twist peak [µrad]", "heave peak vs ML", "twist peak vs ML",
+           "heave history vs ML", "twist history vs ML", "phi R_ext / w_z"]
+    return ("Midspan peaks of every case and their differences from the moving load (ML) of the same"
+            " rail, train, speed and tunnel", hdr, [_case_row(r) for r in rows])
+
+
+def quasi_static_table(ok) -> tuple[tuple | None, dict[str, dict[str, float]]]:
+    """The table of the moving load's peaks against the quasi-static closed form (None
+    without such a case), and the closed forms by case label."""
+    rows, qs = [], {}
+    for c in ok:
+        # the closed form is the smooth rail's, with the section's own torsional inertia
+        if model(c) != "moving_load" or rail(c) != "none" or torsion_thesis(c):
+            continue
+        q = quasi_static(c)
+        if q is None:
+            continue
+        qs[c.label] = q
+        wz, ph = _peak(c, "w_z"), _peak(c, "phi")
+        rows.append([c.label, train_name(n_cars(c)), cm.f(speed(c), "g"),
+                     f"{q['w_z'] * 1e3:.4f}", cm.scaled(wz, 1e3, ".4f"), cm.pct(wz, q["w_z"]),
+                     f"{q['phi'] * 1e6:.4g}", cm.scaled(ph, 1e6, ".4g"), cm.pct(ph, q["phi"])])
+    if not rows:
+        return None, qs
+    return (("The moving load's peaks against the quasi-static closed form (modal static solution with the run's mode"
+             " counts, EI, GJ and the smeared foundation k_f,z, k_f,phi of its calculated parameters)",
+             ["case", "train", "V [m/s]", "heave, closed form [mm]", "heave, run [mm]", "run vs closed form",
+              "twist, closed form [µrad]", "twist, run [µrad]", "run vs closed form"], rows), qs)
+
+
+# --------------------------------------------------------------------------------------
+# The comparison with the thesis
+# --------------------------------------------------------------------------------------
+
+
+def _row_passage(v: float, members) -> list[str] | None:
+    """Eq. 6.1 against the leading wheel's crossing window of the runs at speed v."""
+    ws = [cm.window(c) for c in members if cm.window(c)]
+    if not ws:
+        return None
+    dur = [w[1] - w[0] for w in ws]
+    L = length(members[0])
+    Lb, Lc = _param(members[0], "car", "car.L_b"), _param(members[0], "car", "car.L_c")
+    tail = (Lb or 0) + (Lc or 0)
+    pitch = float((members[0].config.get("trains") or [{}])[0].get("car_length", 25.0) or 25.0)
+    th = THESIS["passage"].get(v)
+    return [f"passage time t = L/V at {v:g} m/s (eq. 6.1)",
+            f"{th:g} s (eq. 6.1{'a' if v == 50 else 'b'}, L = {THESIS['L']:g} m)" if th else "-",
+            f"{np.mean(dur):.4g} s (the leading wheel from shore to shore, {len(dur)} runs, spread"
+            f" {max(dur) - min(dur):.1g} s); the whole car {(L + tail) / v:.4g} s, the 8-car train"
+            f" {(L + 7 * pitch + tail) / v:.4g} s",
+            "0" if th is None or abs(np.mean(dur) - th) < 1e-6 else cm.pct(float(np.mean(dur)), th),
+            f"the same L = {L:g} m and V; the crossing window (the comfort window) is the leading wheel's time"
+            f" on the tunnel. A car's last wheel is L_c + L_b = {tail:g} m behind its first, the train's"
+            f" {7 * pitch + tail:g} m."]
+
+
+def _thesis_torsion_rows(rows) -> list[dict[str, Any]]:
+    """The variant cases with the thesis' torsional inertia (not the moving load)."""
+    return [r for r in rows if r["variant"] and torsion_thesis(r["case"]) and model(r["case"]) != "moving_load"
+            and r["phi_peak_rel"] is not None]
+
+
+def _twist_smooth_explanation(big: dict[str, Any]) -> str:
+    ref_w = cm.value(big["ref"], "midspan.w_z.dynamic_max_abs") if big["ref"] is not None else None
+    return (f"on the smooth rail the only interaction is through the tunnel's own deflection (under one car"
+            f" {cm.scaled(ref_w, 1e3, '.2g')} mm at midspan, spread over hundreds of"
+            " metres): the wheels' accelerations are tiny, so every model's wheel forces, and the twist"
+            " they cause, are the moving load's. The thesis' 5 % cannot come from this.")
+
+
+def _twist_irregular_explanation(rows, rk: str, tf1: float | None, tvar, tvar_f1: float | None) -> str:
+    trains = [r for r in rows if not r["variant"] and rail(r["case"]) == rk and n_cars(r["case"]) > 1
+              and r["phi_peak_rel"] is not None and model(r["case"]) != "moving_load"]
+    tmax = max((abs(r["phi_peak_rel"]) for r in trains), default=None)
+    return (
+        "the irregularity makes the wheel forces of the models with inertia oscillate at V/gamma0 (0.5 Hz at"
+        " 50 m/s, 1 Hz at 100 m/s) while the moving load's stay constant, and the eccentric track (4 m)"
+        " turns them into torque; the first torsion mode"
+        f" ({cm.f(tf1, '.3g')} Hz here) is close to the 1 Hz forcing and amplifies it, the heave's weight-driven"
+        " deflection is hardly changed, hence 'more visible for the rotation'. With the thesis' torsional"
+        f" inertia (first torsion mode {cm.f(tvar_f1, '.3g')} Hz, nearer the thesis' 1.9 Hz, Table 5.6) the"
+        " same cars give "
+        + (", ".join(f"{MODEL_NAMES[model(r['case'])]} {_pc(r['phi_peak_rel'], '+.1f')}" for r in tvar)
+           if tvar else "-")
+        + " (variant cases): most of the difference to the thesis' 5 % is the torsion frequency"
+        " (docs/tunnel-model.md item 2). At 50 m/s (0.5 Hz) the differences are tenths of a percent; for"
+        f" the train at most {_pc(tmax, '.2f')}: its cars are 25 m apart, a quarter of gamma0, so the"
+        " wheel-force oscillations of every second car are in antiphase and their torques cancel.")
+
+
+def _row_twist_difference(rows, rk: str, tf1: float | None, tvar, tvar_f1: float | None) -> list[str] | None:
+    big = _largest(rows, "phi_peak_rel", rk)
+    bigh = _largest(rows, "phi_hist_rel", rk)
+    if big is None:
+        return None
+    diff = f"{(abs(big['phi_peak_rel']) - THESIS['twist_difference']) * 100:+.1f} points"
+    if rk == "none":
+        explain = _twist_smooth_explanation(big)
+    else:
+        explain = _twist_irregular_explanation(rows, rk, tf1, tvar, tvar_f1)
+        # the thesis names the sprung mass and the 6-DOF car: their largest difference beside
+        named = [r for r in rows if not r["variant"] and rail(r["case"]) == rk
+                 and model(r["case"]) in ("sprung_mass", "car_6dof") and r["phi_peak_rel"] is not None]
+        named_big = max(named, key=lambda r: abs(r["phi_peak_rel"])) if named else None
+        if named_big:
+            diff += (f" (sprung mass / 6-DOF car, the thesis' Figs. 4.3 / 4.4: up to"
+                     f" {_pc(abs(named_big['phi_peak_rel']), '.1f')})")
+    return [f"largest twist difference between models, against the moving load ({RAIL_NAMES[rk]})",
+            "'a small difference ... for the cases where the vehicle is modelled as shown in Figure 4.3 and"
+            " Figure 4.4 [sprung mass, 6-DOF car] ... more visible for the rotation ... a maximum value of"
+            " 5 % compared to the moving load' (Section 6.2)",
+            f"peak: {_pc(big['phi_peak_rel'])} ({_where(big)}); whole history: max |diff| / max |ML| ="
+            f" {_pc(bigh['phi_hist_rel'], '.2f') if bigh else '-'} ({_where(bigh)})",
+            diff, explain]
+
+
+def _heave_against_closed_form(ok, qs) -> str:
+    """The range of the moving load's heave peaks over their quasi-static closed forms."""
+    hq = [cm._num(_peak(c, "w_z")) / qs[c.label]["w_z"] - 1 for c in ok if c.label in qs and _peak(c, "w_z")]
+    return f"{min(hq) * 100:+.1f} to {max(hq) * 100:+.1f} %" if hq else "-"
+
+
+def _amplification(ok, qs) -> str:
+    """The range of the heave peaks at 100 m/s over those at 50 m/s (same train and load)."""
+    amps = []
+    for c in ok:
+        if c.label in qs and speed(c) == 100.0:
+            twin = next((x for x in ok if x.label in qs and speed(x) == 50.0 and n_cars(x) == n_cars(c)
+                         and static_wheel_load(x) == static_wheel_load(c)), None)
+            if twin is not None and _peak(twin, "w_z"):
+                amps.append(_peak(c, "w_z") / _peak(twin, "w_z") - 1)
+    return f"{min(amps) * 100:+.0f} to {max(amps) * 100:+.0f} %" if amps else "-"
+
+
+def _row_heave_difference(rows, rk: str, heave_qs: str, amp: str) -> list[str] | None:
+    big = _largest(rows, "w_z_peak_rel", rk)
+    bigh = _largest(rows, "w_z_hist_rel", rk)
+    if big is None:
+        return None
+    return [f"largest heave difference between models, against the moving load ({RAIL_NAMES[rk]})",
+            "'just two lines are visible ... [they] comprise all four vehicle models ... the"
+            " vehicle-structure interaction is negligible' (Section 6.2, Fig. 6.1 a, b)",
+            f"peak: {_pc(big['w_z_peak_rel'], '+.3f')} ({_where(big)}); whole history:"
+            f" {_pc(bigh['w_z_hist_rel'], '.3f') if bigh else '-'} of the moving load's peak ({_where(bigh)})",
+            "agrees" if rk == "none" else "agrees for the peaks and to the eye (the history differs by a few"
+            " % of the peak, seen only in the difference plot)",
+            "the heave is the deflection of the beam on its cables under the cars' weight, the same in every"
+            f" model: the moving load's peak is {heave_qs} of the quasi-static closed form with the smeared"
+            " foundation (table below; the discrete cable stations of the runs and, at 100 m/s, the dynamic"
+            f" amplification, {amp} over 50 m/s, make the difference). "
+            + ("On the smooth rail the wheel forces stay the weight." if rk == "none" else
+               "The irregularity's wheel-force oscillation (a few % of the weight) adds a small oscillation"
+               " of the heave modes that outlasts the car's crossing (difference plot).")
+            + " The thesis' 'two lines' are one car and the train."]
+
+
+def _twist_shares(rows, rails: list[str]) -> list[tuple[float, dict[str, Any]]]:
+    """(phi R_ext / w_z, row) of the main moving-load cases on the first rail run."""
+    return [(r["twist_share"], r) for r in rows if r.get("twist_share") is not None and not r["variant"]
+            and model(r["case"]) == "moving_load" and rail(r["case"]) == rails[0]]
+
+
+def _twist_share_closed_form(c, R: float | None) -> tuple[float | None, float | None]:
+    """(phi R_ext / w_z, beta) of a point load from the quasi-static closed forms: twist
+    e W L / (4 GJ) over heave W beta / (2 k_f,z), beta = (k_f,z / 4 EI)^(1/4)."""
+    EI, GJ, kz = (cm.tunnel_calculated(c, k) for k in ("section.EI", "section.GJ", "foundation.kf_z"))
+    e = _param(c, "tunnel", "rail.eccentricity_1")
+    beta = (kz / (4 * EI)) ** 0.25 if EI and kz else None
+    share = (e * R * length(c) * kz / (2 * GJ * beta)) if beta and GJ and e and R else None
+    return share, beta
+
+
+def _row_twist_share(shares) -> list[str]:
+    lo, hi = min(shares, key=lambda x: x[0]), max(shares, key=lambda x: x[0])
+    R = outer_radius(lo[1]["case"])
+    phis = [r["phi_peak"] for _, r in shares]
+    share_cf, beta = _twist_share_closed_form(lo[1]["case"], R)
+    one = [s for s, r in shares if n_cars(r["case"]) == 1]
+    many = [s for s, r in shares if n_cars(r["case"]) > 1]
+    return ["twist's contribution to the vertical deflection, phi R_ext / w_z (moving load)",
+            f"~{THESIS['twist_share'] * 100:g} % (Section 6.2: phi of order {THESIS['twist_order']:.0e} rad,"
+            f" R_ext = {THESIS['R_ext']:g} m)",
+            f"{lo[0] * 100:.1f} % ({_where(lo[1])}) to {hi[0] * 100:.1f} % ({_where(hi[1])}), with"
+            f" R_ext = {R:g} m (`section.outer_diameter` / 2) and the peaks of phi"
+            f" ({min(phis) * 1e6:.3g} - {max(phis) * 1e6:.3g} µrad) and w_z; at the rail (e = 4 m) 4/{R:g}"
+            " of that",
+            f"{(lo[0] - THESIS['twist_share']) * 100:+.1f} to {(hi[0] - THESIS['twist_share']) * 100:+.1f}"
+            " points",
+            "the same order: the thesis' 10 % is an estimate from orders of magnitude (1e-5 rad x 9 m against"
+            " a deflection of about 1 mm). The ratio follows from the quasi-static closed forms: for a point"
+            " load, twist e W L / (4 GJ) (the torsion, held by GJ with hardly any cable stiffness, has a"
+            " triangular influence line over the whole span) over heave W beta / (2 k_f,z) (a beam on an"
+            " elastic foundation, beta = (k_f,z / 4 EI)^(1/4)), i.e. phi R_ext / w_z = e R_ext L k_f,z /"
+            f" (2 GJ beta) = {_pc(share_cf, '.1f')} with the runs' calculated EI, GJ, k_f,z"
+            f" (1/beta = {cm.f(None if not beta else 1 / beta, '.0f')} m). Because the heave's influence"
+            " length 1/beta is much shorter than the twist's, the twist grows more with the train's length"
+            f" than the heave ({_pc(np.mean(many), '.1f') if many else '-'} for the train against"
+            f" {_pc(np.mean(one), '.1f') if one else '-'} for one car)."]
+
+
+def _row_twist_order(rows, ok, qs) -> list[str] | None:
+    phis = [(r["phi_peak"], r) for r in rows if r.get("phi_peak") is not None and not r["variant"]]
+    if not phis:
+        return None
+    lo, hi = min(phis, key=lambda x: x[0]), max(phis, key=lambda x: x[0])
+    qsv = [(qs[k]["phi"], _peak(next(c for c in ok if c.label == k), "phi")) for k in qs]
+    worst = max((abs(p / q - 1) for q, p in qsv if p and q), default=None)
+    return ["order of magnitude of the midspan twist",
+            f"{THESIS['twist_order']:.0e} rad (Section 6.2)",
+            f"{lo[0] * 1e6:.3g} µrad ({_where(lo[1])}) to {hi[0] * 1e6:.3g} µrad ({_where(hi[1])})",
+            "same order",
+            "the eccentric load's torque e W over the torsion field, quasi-static: the moving load's twist"
+            f" is within {_pc(worst, '.1f')} of the static closed form (table below). It depends on GJ and the"
+            " cables' small torsional stiffness, not on the torsional inertia that makes this model's torsion"
+            " frequencies lower than the thesis' (docs/tunnel-model.md item 2)."]
+
+
+def _row_table510_load(c, main) -> list[str] | None:
+    """A variant moving load with Table 5.10's P0 against the 6-DOF car of the same run."""
+    ref = next((x for x in main if model(x) == "car_6dof" and rail(x) == rail(c) and n_cars(x) == n_cars(c)
+                and speed(x) == speed(c)), None)
+    if ref is None or not _peak(ref, "w_z") or not _peak(ref, "phi"):
+        return None
+    dh = (_peak(c, "w_z") or 0) / _peak(ref, "w_z") - 1
+    dp = (_peak(c, "phi") or 0) / _peak(ref, "phi") - 1
+    return [f"moving load with Table 5.10's P0 against the 6-DOF car, one car, {speed(c):g} m/s",
+            f"P0 = {THESIS['P0'] / 1e3:g} kN (Table 5.10); the models within 5 % (Section 6.2)",
+            f"P0 = {static_wheel_load(c) / 1e3:.1f} kN against the car's {static_wheel_load(ref) / 1e3:.3f} kN"
+            f" per wheel: heave peak {_pc(dh, '+.1f')}, twist peak {_pc(dp, '+.1f')}",
+            f"{_pc(dh, '+.1f')} against <= 5 %",
+            "the deflection is linear in the load, so models that keep Table 5.10's two inconsistent weights"
+            " differ by the weights' ratio. The thesis' <= 5 % means its models carried nearly equal wheel"
+            " loads, as this study's main cases do (docs/train-car.md: a 52.8 t carbody, which Table 5.11's"
+            " frequencies also point to, makes the car weigh 160 kN per wheel)."]
+
+
+def comparison(rows, ok, main, rails: list[str], qs, tvar, shares) -> list[list[str]]:
+    out = [_row_passage(v, [c for c in main if speed(c) == v]) for v in _speeds(main)]
+    tf1 = next((_torsion_f1(c) for c in main if _torsion_f1(c)), None)
+    tvar_f1 = next((_torsion_f1(r["case"]) for r in tvar if _torsion_f1(r["case"])), None)
+    out += [_row_twist_difference(rows, rk, tf1, tvar, tvar_f1) for rk in rails]
+    heave_qs, amp = _heave_against_closed_form(ok, qs), _amplification(ok, qs)
+    out += [_row_heave_difference(rows, rk, heave_qs, amp) for rk in rails]
+    if shares:
+        out.append(_row_twist_share(shares))
+    out.append(_row_twist_order(rows, ok, qs))
+    # the variants that load the moving load with Table 5.10's own P0
+    out += [_row_table510_load(c, main) for c in ok
+            if c.group == "variant" and model(c) == "moving_load" and not torsion_thesis(c)]
+    return [r for r in out if r is not None]
+
+
+# --------------------------------------------------------------------------------------
+# Answers, findings and the section
+# --------------------------------------------------------------------------------------
+
+
+def _largest_by_rail(rows, rails: list[str]):
+    """The largest twist and heave peak differences from the moving load, per rail."""
+    return ({rk: _largest(rows, "phi_peak_rel", rk) for rk in rails},
+            {rk: _largest(rows, "w_z_peak_rel", rk) for rk in rails})
+
+
+def answers(rows, rails: list[str], shares) -> list[str]:
+    sm, smh = _largest_by_rail(rows, rails)
+    ans = []
+    if sm.get("none"):
+        ans.append(
+            f"Does the vehicle model change the tunnel's response? No. On the smooth rail the four models' midspan"
+            f" heave peaks agree to {_pc(abs(smh['none']['w_z_peak_rel']), '.3f')} and their twist peaks to"
+            f" {_pc(abs(sm['none']['phi_peak_rel']), '.2f')} (largest: {_where(sm['none'])}): the tunnel's"
+            " deflection under the cars is too small and too long to excite them, so the wheel forces stay the static"
+            " loads; the vehicle-structure interaction is negligible, as the thesis concludes. Both the heave and the"
+            " twist are the quasi-static response to the cars' weight (closed forms below).")
+    if sm.get("harmonic"):
+        ans.append(
+            f"With Table 6.2's irregularity the wheel forces of the models with inertia oscillate, and the twist peak"
+            f" differs from the moving load's by up to {_pc(sm['harmonic']['phi_peak_rel'], '+.1f')}"
+            f" ({_where(sm['harmonic'])}), the heave peak by at most"
+            f" {_pc(abs(smh['harmonic']['w_z_peak_rel']), '.2f')}:"
+            " the thesis' 'difference more visible for the rotation' is this effect of the rail, amplified by the"
+            " first torsion mode near the 1 Hz forcing; with the thesis' stiffer-in-frequency torsion (variant cases)"
+            " the difference comes near the thesis' 5 %. At 50 m/s, and for the 8-car train, it is a fraction of a"
+            " percent.")
+    if shares:
+        ans.append(
+            f"The twist adds {min(s for s, _ in shares) * 100:.1f} - {max(s for s, _ in shares) * 100:.1f} % of the"
+            " midspan heave at the section's outer fibre (phi R_ext / w_z), the thesis' 'about 10 %' in order of"
+            " magnitude. The choice of rail: both are run; the smooth rail answers Section 6.2's question (the"
+            " structural response to the vehicle models), the irregular one shows where the thesis' 5 % comes from.")
+    return ans
+
+
+def findings(rows, rails: list[str], tvar, shares) -> dict[str, Any]:
+    sm, smh = _largest_by_rail(rows, rails)
+    return {
+        "largest_twist_difference_smooth": sm["none"]["phi_peak_rel"] if sm.get("none") else None,
+        "largest_twist_difference_irregular": sm["harmonic"]["phi_peak_rel"] if sm.get("harmonic") else None,
+        "largest_heave_difference_smooth": smh["none"]["w_z_peak_rel"] if smh.get("none") else None,
+        "largest_heave_difference_irregular": smh["harmonic"]["w_z_peak_rel"] if smh.get("harmonic") else None,
+        "twist_difference_thesis_torsion": {model(r["case"]): r["phi_peak_rel"] for r in tvar},
+        "twist_share_range": [min(s for s, _ in shares), max(s for s, _ in shares)] if shares else None,
+    }
+
+
+def _intro(main) -> str:
     loads = sorted({round(x) for x in (static_wheel_load(c) for c in main) if x})
-    sec.intro = (
+    return (
         "The four vehicle models of SftTrainCar (docs/train-car.md) cross the 1 km tunnel in still water (the thesis"
         " preset without the environmental load, as in Section 6.2): one car and the 8-car train, at 50 and 100 m/s,"
         " on the smooth rail and on Table 6.2's irregularity (r0 = 7 mm, gamma0 = 100 m). All four carry the same"
@@ -371,259 +726,27 @@ def build(ctx: Context) -> Section:
         " rail adds the dynamic wheel loads of the models with inertia, which is where the thesis' difference comes"
         " from. Heave and twist are dynamic (from the static equilibrium the run starts in); the time axis starts"
         " when the leading wheel enters.")
+
+
+def build(ctx: Context) -> Section:
+    cases = ctx.cases
+    sec = Section(title="Influence of the vehicle model (thesis Section 6.2, Fig. 6.1)")
+    ok = [c for c in cases if c.ok]
+    if not ok:
+        sec.intro = "No finished case: run the study first."
+        return sec
+    main = [c for c in ok if c.group != "variant"]
+    rails = [r for r in ("none", "harmonic") if any(rail(c) == r for c in main)]
+    sec.intro = _intro(main)
     rows = differences(cases)
-    for rk in rails:
-        tag = "smooth" if rk == "none" else "irregular"
-        sec.figure(fig_histories(cases, ctx.figdir / f"midspan_{tag}.png", rk),
-                   f"Midspan dynamic heave (mm) and twist (µrad) of the four vehicle models, one car and the 8-car"
-                   f" train, at 50 and 100 m/s, {RAIL_NAMES[rk]} (the thesis' Fig. 6.1 a-d, with one car and the"
-                   " train in separate rows so that both are readable). Dotted: the leading wheel's passage time"
-                   " L/V (eq. 6.1). The moving load is drawn thick; the other models lie on it.")
-        sec.figure(fig_differences(cases, ctx.figdir / f"difference_{tag}.png", rk),
-                   f"Each model's midspan heave and twist minus the moving load's, in % of the moving load's largest"
-                   f" value, {RAIL_NAMES[rk]} (solid: one car, dashed: the train).")
-
-    # the table of every case
-    hdr = ["case", "rail", "train", "model", "V [m/s]", "static wheel load [kN]", "wheel Fz range [kN]",
-           "heave peak [mm]", "at t - t_entry [s]", "twist peak [µrad]", "heave peak vs ML", "twist peak vs ML",
-           "heave history vs ML", "twist history vs ML", "phi R_ext / w_z"]
-    body = []
-    for r in rows:
-        c = r["case"]
-        cars = (c.figures.get("cars") or {}).values()
-        lo = [x.get("wheel_Fz_min_N") for x in cars if x.get("wheel_Fz_min_N") is not None]
-        hi = [x.get("wheel_Fz_max_N") for x in cars if x.get("wheel_Fz_max_N") is not None]
-        tpk = cm.value(c, "midspan.w_z.t_dynamic_max")
-        w = static_wheel_load(c)
-        body.append([c.label, RAIL_NAMES.get(rail(c), rail(c)), train_name(n_cars(c)),
-                     MODEL_NAMES.get(model(c), model(c)), cm.f(speed(c), "g"),
-                     cm.f(None if w is None else w / 1e3, ".3f"),
-                     f"{min(lo) / 1e3:.1f} .. {max(hi) / 1e3:.1f}" if lo and hi else "-",
-                     cm.f(None if r["w_z_peak"] is None else r["w_z_peak"] * 1e3, ".4f"),
-                     cm.f(None if tpk is None else tpk - entry(c), ".2f"),
-                     cm.f(None if r["phi_peak"] is None else r["phi_peak"] * 1e6, ".4g"),
-                     _pc(r["w_z_peak_rel"], "+.3f"), _pc(r["phi_peak_rel"]),
-                     _pc(r["w_z_hist_rel"], ".3f"), _pc(r["phi_hist_rel"], ".2f"),
-                     _pc(r["twist_share"], ".1f")])
-    sec.tables.append(("Midspan peaks of every case and their differences from the moving load (ML) of the same"
-                       " rail, train, speed and tunnel", hdr, body))
-
-    # quasi-static closed forms against the moving-load runs
-    qs_rows, qs = [], {}
-    for c in ok:
-        if model(c) != "moving_load" or rail(c) != "none" or torsion_thesis(c):
-            continue
-        q = quasi_static(c)
-        if q is None:
-            continue
-        qs[c.label] = q
-        wz, ph = _peak(c, "w_z"), _peak(c, "phi")
-        qs_rows.append([c.label, train_name(n_cars(c)), cm.f(speed(c), "g"),
-                        f"{q['w_z'] * 1e3:.4f}", cm.f(None if wz is None else wz * 1e3, ".4f"), cm.pct(wz, q["w_z"]),
-                        f"{q['phi'] * 1e6:.4g}", cm.f(None if ph is None else ph * 1e6, ".4g"), cm.pct(ph, q["phi"])])
-    if qs_rows:
-        sec.tables.append((
-            "The moving load's peaks against the quasi-static closed form (modal static solution with the run's mode"
-            " counts, EI, GJ and the smeared foundation k_f,z, k_f,phi of its calculated parameters)",
-            ["case", "train", "V [m/s]", "heave, closed form [mm]", "heave, run [mm]", "run vs closed form",
-             "twist, closed form [µrad]", "twist, run [µrad]", "run vs closed form"], qs_rows))
-
-    # --- comparison with the thesis ---
-    comp = sec.comparison
-    for v in _speeds(main):
-        members = [c for c in main if speed(c) == v]
-        ws = [cm.window(c) for c in members if cm.window(c)]
-        if not ws:
-            continue
-        dur = [w[1] - w[0] for w in ws]
-        L = length(members[0])
-        Lb, Lc = _param(members[0], "car", "car.L_b"), _param(members[0], "car", "car.L_c")
-        tail = (Lb or 0) + (Lc or 0)
-        pitch = float((members[0].config.get("trains") or [{}])[0].get("car_length", 25.0) or 25.0)
-        th = THESIS["passage"].get(v)
-        comp.append([f"passage time t = L/V at {v:g} m/s (eq. 6.1)",
-                     f"{th:g} s (eq. 6.1{'a' if v == 50 else 'b'}, L = {THESIS['L']:g} m)" if th else "-",
-                     f"{np.mean(dur):.4g} s (the leading wheel from shore to shore, {len(dur)} runs, spread"
-                     f" {max(dur) - min(dur):.1g} s); the whole car {(L + tail) / v:.4g} s, the 8-car train"
-                     f" {(L + 7 * pitch + tail) / v:.4g} s",
-                     "0" if th is None or abs(np.mean(dur) - th) < 1e-6 else cm.pct(float(np.mean(dur)), th),
-                     f"the same L = {L:g} m and V; the crossing window (the comfort window) is the leading wheel's time"
-                     f" on the tunnel. A car's last wheel is L_c + L_b = {tail:g} m behind its first, the train's"
-                     f" {7 * pitch + tail:g} m."])
-    tf1 = next((_torsion_f1(c) for c in main if _torsion_f1(c)), None)
-    tvar = [r for r in rows if r["variant"] and torsion_thesis(r["case"]) and model(r["case"]) != "moving_load"
-            and r["phi_peak_rel"] is not None]
-    tvar_f1 = next((_torsion_f1(r["case"]) for r in tvar if _torsion_f1(r["case"])), None)
-    for rk in rails:
-        big = _largest(rows, "phi_peak_rel", rk)
-        bigh = _largest(rows, "phi_hist_rel", rk)
-        if big is None:
-            continue
-        named = [r for r in rows if not r["variant"] and rail(r["case"]) == rk
-                 and model(r["case"]) in ("sprung_mass", "car_6dof") and r["phi_peak_rel"] is not None]
-        named_big = max(named, key=lambda r: abs(r["phi_peak_rel"])) if named else None
-        if rk == "none":
-            ref_w = cm.value(big["ref"], "midspan.w_z.dynamic_max_abs") if big["ref"] is not None else None
-            explain = (f"on the smooth rail the only interaction is through the tunnel's own deflection (under one car"
-                       f" {cm.f(None if ref_w is None else ref_w * 1e3, '.2g')} mm at midspan, spread over hundreds of"
-                       " metres): the wheels' accelerations are tiny, so every model's wheel forces, and the twist"
-                       " they cause, are the moving load's. The thesis' 5 % cannot come from this.")
-            diff = f"{(abs(big['phi_peak_rel']) - THESIS['twist_difference']) * 100:+.1f} points"
-        else:
-            trains = [r for r in rows if not r["variant"] and rail(r["case"]) == rk and n_cars(r["case"]) > 1
-                      and r["phi_peak_rel"] is not None and model(r["case"]) != "moving_load"]
-            tmax = max((abs(r["phi_peak_rel"]) for r in trains), default=None)
-            explain = (
-                "the irregularity makes the wheel forces of the models with inertia oscillate at V/gamma0 (0.5 Hz at"
-                " 50 m/s, 1 Hz at 100 m/s) while the moving load's stay constant, and the eccentric track (4 m)"
-                " turns them into torque; the first torsion mode"
-                f" ({cm.f(tf1, '.3g')} Hz here) is close to the 1 Hz forcing and amplifies it, the heave's weight-driven"
-                " deflection is hardly changed, hence 'more visible for the rotation'. With the thesis' torsional"
-                f" inertia (first torsion mode {cm.f(tvar_f1, '.3g')} Hz, nearer the thesis' 1.9 Hz, Table 5.6) the"
-                " same cars give "
-                + (", ".join(f"{MODEL_NAMES[model(r['case'])]} {_pc(r['phi_peak_rel'], '+.1f')}" for r in tvar)
-                   if tvar else "-")
-                + " (variant cases): most of the difference to the thesis' 5 % is the torsion frequency"
-                " (docs/tunnel-model.md item 2). At 50 m/s (0.5 Hz) the differences are tenths of a percent; for"
-                f" the train at most {_pc(tmax, '.2f')}: its cars are 25 m apart, a quarter of gamma0, so the"
-                " wheel-force oscillations of every second car are in antiphase and their torques cancel.")
-            diff = (f"{(abs(big['phi_peak_rel']) - THESIS['twist_difference']) * 100:+.1f} points"
-                    + (f" (sprung mass / 6-DOF car, the thesis' Figs. 4.3 / 4.4: up to"
-                       f" {_pc(abs(named_big['phi_peak_rel']), '.1f')})" if named_big else ""))
-        comp.append([f"largest twist difference between models, against the moving load ({RAIL_NAMES[rk]})",
-                     "'a small difference ... for the cases where the vehicle is modelled as shown in Figure 4.3 and"
-                     " Figure 4.4 [sprung mass, 6-DOF car] ... more visible for the rotation ... a maximum value of"
-                     " 5 % compared to the moving load' (Section 6.2)",
-                     f"peak: {_pc(big['phi_peak_rel'])} ({_where(big)}); whole history: max |diff| / max |ML| ="
-                     f" {_pc(bigh['phi_hist_rel'], '.2f') if bigh else '-'} ({_where(bigh)})",
-                     diff, explain])
-    hq = [cm._num(_peak(c, "w_z")) / qs[c.label]["w_z"] - 1 for c in ok if c.label in qs and _peak(c, "w_z")]
-    heave_qs = f"{min(hq) * 100:+.1f} to {max(hq) * 100:+.1f} %" if hq else "-"
-    amps = []
-    for c in ok:
-        if c.label in qs and speed(c) == 100.0:
-            twin = next((x for x in ok if x.label in qs and speed(x) == 50.0 and n_cars(x) == n_cars(c)
-                         and static_wheel_load(x) == static_wheel_load(c)), None)
-            if twin is not None and _peak(twin, "w_z"):
-                amps.append(_peak(c, "w_z") / _peak(twin, "w_z") - 1)
-    amp = f"{min(amps) * 100:+.0f} to {max(amps) * 100:+.0f} %" if amps else "-"
-    for rk in rails:
-        big = _largest(rows, "w_z_peak_rel", rk)
-        bigh = _largest(rows, "w_z_hist_rel", rk)
-        if big is None:
-            continue
-        comp.append([f"largest heave difference between models, against the moving load ({RAIL_NAMES[rk]})",
-                     "'just two lines are visible ... [they] comprise all four vehicle models ... the"
-                     " vehicle-structure interaction is negligible' (Section 6.2, Fig. 6.1 a, b)",
-                     f"peak: {_pc(big['w_z_peak_rel'], '+.3f')} ({_where(big)}); whole history:"
-                     f" {_pc(bigh['w_z_hist_rel'], '.3f') if bigh else '-'} of the moving load's peak ({_where(bigh)})",
-                     "agrees" if rk == "none" else "agrees for the peaks and to the eye (the history differs by a few"
-                     " % of the peak, seen only in the difference plot)",
-                     "the heave is the deflection of the beam on its cables under the cars' weight, the same in every"
-                     f" model: the moving load's peak is {heave_qs} of the quasi-static closed form with the smeared"
-                     " foundation (table below; the discrete cable stations of the runs and, at 100 m/s, the dynamic"
-                     f" amplification, {amp} over 50 m/s, make the difference). "
-                     + ("On the smooth rail the wheel forces stay the weight." if rk == "none" else
-                        "The irregularity's wheel-force oscillation (a few % of the weight) adds a small oscillation"
-                        " of the heave modes that outlasts the car's crossing (difference plot).")
-                     + " The thesis' 'two lines' are one car and the train."])
-    shares = [(r["twist_share"], r) for r in rows if r.get("twist_share") is not None and not r["variant"]
-              and model(r["case"]) == "moving_load" and rail(r["case"]) == rails[0]]
-    if shares:
-        lo, hi = min(shares, key=lambda x: x[0]), max(shares, key=lambda x: x[0])
-        R = outer_radius(lo[1]["case"])
-        phis = [r["phi_peak"] for _, r in shares]
-        c0 = lo[1]["case"]
-        cal = ((c0.summary.get("tunnel") or {}).get("calculated")) or {}
-        EI, GJ, kz = (cm._num(cal.get(k)) for k in ("section.EI", "section.GJ", "foundation.kf_z"))
-        e = _param(c0, "tunnel", "rail.eccentricity_1")
-        beta = (kz / (4 * EI)) ** 0.25 if EI and kz else None
-        share_cf = (e * R * length(c0) * kz / (2 * GJ * beta)) if beta and GJ and e and R else None
-        one = [s for s, r in shares if n_cars(r["case"]) == 1]
-        many = [s for s, r in shares if n_cars(r["case"]) > 1]
-        comp.append(["twist's contribution to the vertical deflection, phi R_ext / w_z (moving load)",
-                     f"~{THESIS['twist_share'] * 100:g} % (Section 6.2: phi of order {THESIS['twist_order']:.0e} rad,"
-                     f" R_ext = {THESIS['R_ext']:g} m)",
-                     f"{lo[0] * 100:.1f} % ({_where(lo[1])}) to {hi[0] * 100:.1f} % ({_where(hi[1])}), with"
-                     f" R_ext = {R:g} m (`section.outer_diameter` / 2) and the peaks of phi"
-                     f" ({min(phis) * 1e6:.3g} - {max(phis) * 1e6:.3g} µrad) and w_z; at the rail (e = 4 m) 4/{R:g}"
-                     " of that",
-                     f"{(lo[0] - THESIS['twist_share']) * 100:+.1f} to {(hi[0] - THESIS['twist_share']) * 100:+.1f}"
-                     " points",
-                     "the same order: the thesis' 10 % is an estimate from orders of magnitude (1e-5 rad x 9 m against"
-                     " a deflection of about 1 mm). The ratio follows from the quasi-static closed forms: for a point"
-                     " load, twist e W L / (4 GJ) (the torsion, held by GJ with hardly any cable stiffness, has a"
-                     " triangular influence line over the whole span) over heave W beta / (2 k_f,z) (a beam on an"
-                     " elastic foundation, beta = (k_f,z / 4 EI)^(1/4)), i.e. phi R_ext / w_z = e R_ext L k_f,z /"
-                     f" (2 GJ beta) = {_pc(share_cf, '.1f')} with the runs' calculated EI, GJ, k_f,z"
-                     f" (1/beta = {cm.f(None if not beta else 1 / beta, '.0f')} m). Because the heave's influence"
-                     " length 1/beta is much shorter than the twist's, the twist grows more with the train's length"
-                     f" than the heave ({_pc(np.mean(many), '.1f') if many else '-'} for the train against"
-                     f" {_pc(np.mean(one), '.1f') if one else '-'} for one car)."])
-    phis = [(r["phi_peak"], r) for r in rows if r.get("phi_peak") is not None and not r["variant"]]
-    if phis:
-        lo, hi = min(phis, key=lambda x: x[0]), max(phis, key=lambda x: x[0])
-        qsv = [(qs[k]["phi"], _peak(next(c for c in ok if c.label == k), "phi")) for k in qs]
-        worst = max((abs(p / q - 1) for q, p in qsv if p and q), default=None)
-        comp.append(["order of magnitude of the midspan twist",
-                     f"{THESIS['twist_order']:.0e} rad (Section 6.2)",
-                     f"{lo[0] * 1e6:.3g} µrad ({_where(lo[1])}) to {hi[0] * 1e6:.3g} µrad ({_where(hi[1])})",
-                     "same order",
-                     "the eccentric load's torque e W over the torsion field, quasi-static: the moving load's twist"
-                     f" is within {_pc(worst, '.1f')} of the static closed form (table below). It depends on GJ and the"
-                     " cables' small torsional stiffness, not on the torsional inertia that makes this model's torsion"
-                     " frequencies lower than the thesis' (docs/tunnel-model.md item 2)."])
-    for c in [c for c in ok if c.group == "variant" and model(c) == "moving_load" and not torsion_thesis(c)]:
-        ref = next((x for x in main if model(x) == "car_6dof" and rail(x) == rail(c) and n_cars(x) == n_cars(c)
-                    and speed(x) == speed(c)), None)
-        if ref is None or not _peak(ref, "w_z") or not _peak(ref, "phi"):
-            continue
-        dh = (_peak(c, "w_z") or 0) / _peak(ref, "w_z") - 1
-        dp = (_peak(c, "phi") or 0) / _peak(ref, "phi") - 1
-        comp.append([f"moving load with Table 5.10's P0 against the 6-DOF car, one car, {speed(c):g} m/s",
-                     f"P0 = {THESIS['P0'] / 1e3:g} kN (Table 5.10); the models within 5 % (Section 6.2)",
-                     f"P0 = {static_wheel_load(c) / 1e3:.1f} kN against the car's {static_wheel_load(ref) / 1e3:.3f} kN"
-                     f" per wheel: heave peak {_pc(dh, '+.1f')}, twist peak {_pc(dp, '+.1f')}",
-                     f"{_pc(dh, '+.1f')} against <= 5 %",
-                     "the deflection is linear in the load, so models that keep Table 5.10's two inconsistent weights"
-                     " differ by the weights' ratio. The thesis' <= 5 % means its models carried nearly equal wheel"
-                     " loads, as this study's main cases do (docs/train-car.md: a 52.8 t carbody, which Table 5.11's"
-                     " frequencies also point to, makes the car weigh 160 kN per wheel)."])
-
-    # --- answers ---
-    sm = {rk: _largest(rows, "phi_peak_rel", rk) for rk in rails}
-    smh = {rk: _largest(rows, "w_z_peak_rel", rk) for rk in rails}
-    ans = []
-    if sm.get("none"):
-        ans.append(
-            f"Does the vehicle model change the tunnel's response? No. On the smooth rail the four models' midspan heave"
-            f" peaks agree to {_pc(abs(smh['none']['w_z_peak_rel']), '.3f')} and their twist peaks to"
-            f" {_pc(abs(sm['none']['phi_peak_rel']), '.2f')} (largest: {_where(sm['none'])}): the tunnel's"
-            " deflection under the cars is too small and too long to excite them, so the wheel forces stay the static"
-            " loads; the vehicle-structure interaction is negligible, as the thesis concludes. Both the heave and the"
-            " twist are the quasi-static response to the cars' weight (closed forms below).")
-    if sm.get("harmonic"):
-        ans.append(
-            f"With Table 6.2's irregularity the wheel forces of the models with inertia oscillate, and the twist peak"
-            f" differs from the moving load's by up to {_pc(sm['harmonic']['phi_peak_rel'], '+.1f')}"
-            f" ({_where(sm['harmonic'])}), the heave peak by at most {_pc(abs(smh['harmonic']['w_z_peak_rel']), '.2f')}:"
-            " the thesis' 'difference more visible for the rotation' is this effect of the rail, amplified by the"
-            " first torsion mode near the 1 Hz forcing; with the thesis' stiffer-in-frequency torsion (variant cases)"
-            " the difference comes near the thesis' 5 %. At 50 m/s, and for the 8-car train, it is a fraction of a"
-            " percent.")
-    if shares:
-        ans.append(
-            f"The twist adds {min(s for s, _ in shares) * 100:.1f} - {max(s for s, _ in shares) * 100:.1f} % of the"
-            " midspan heave at the section's outer fibre (phi R_ext / w_z), the thesis' 'about 10 %' in order of"
-            " magnitude. The choice of rail: both are run; the smooth rail answers Section 6.2's question (the"
-            " structural response to the vehicle models), the irregular one shows where the thesis' 5 % comes from.")
-    sec.answers = ans
-    sec.findings = {
-        "largest_twist_difference_smooth": sm["none"]["phi_peak_rel"] if sm.get("none") else None,
-        "largest_twist_difference_irregular": sm["harmonic"]["phi_peak_rel"] if sm.get("harmonic") else None,
-        "largest_heave_difference_smooth": smh["none"]["w_z_peak_rel"] if smh.get("none") else None,
-        "largest_heave_difference_irregular": smh["harmonic"]["w_z_peak_rel"] if smh.get("harmonic") else None,
-        "twist_difference_thesis_torsion": {model(r["case"]): r["phi_peak_rel"] for r in tvar},
-        "twist_share_range": [min(s for s, _ in shares), max(s for s, _ in shares)] if shares else None,
-    }
+    _figures(sec, cases, ctx.figdir, rails)
+    sec.tables.append(case_table(rows))
+    qs_table, qs = quasi_static_table(ok)
+    if qs_table is not None:
+        sec.tables.append(qs_table)
+    tvar = _thesis_torsion_rows(rows)
+    shares = _twist_shares(rows, rails)
+    sec.comparison = comparison(rows, ok, main, rails, qs, tvar, shares)
+    sec.answers = answers(rows, rails, shares)
+    sec.findings = findings(rows, rails, tvar, shares)
     return sec
