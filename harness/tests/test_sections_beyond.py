@@ -1,4 +1,5 @@
-"""The four studies beyond the thesis (sections/beyond.py): their reduced versions run
+"""The four studies beyond the thesis (sections/seeds.py, oblique.py, two_way.py,
+full_length.py, their shared helpers in sections/beyond.py): their reduced versions run
 through SftTunnel.fmu (marked needs_tunnel), their report sections built, and one
 physical check each that a short run can make:
 
@@ -18,13 +19,17 @@ About 20 - 30 s on 2 free cores (9 short cases and four reports).
 
 from __future__ import annotations
 
+import importlib
 import math
 
 import numpy as np
 import pytest
 
 from sft_harness import report, sections, study
-from sft_harness.sections import beyond
+from sft_harness.sections import full_length as full_length_section
+from sft_harness.sections import oblique as oblique_section
+from sft_harness.sections import seeds as seeds_section
+from sft_harness.sections import two_way as two_way_section
 from sft_harness.sections import common as cm
 
 needs_tunnel = pytest.mark.needs_tunnel
@@ -80,7 +85,7 @@ def test_the_four_studies_name_their_sections():
     for name in ("seeds", "oblique", "two_way", "full_length"):
         st = study.load_study(name)
         assert st.report["section"] == name
-        assert sections.builder(name) is getattr(beyond, f"build_{name}")
+        assert sections.builder(name) is importlib.import_module(f"sft_harness.sections.{name}").build
         red = study.reduced(st)
         assert 2 <= len(red.cases) <= 3 and red.name == f"{name}-reduced"
 
@@ -98,12 +103,12 @@ def test_seeds_change_the_sea_not_the_vertical_ride(seeds):
     t1, y1 = cm.channel(s1, "midspan.w_y")
     t2, y2 = cm.channel(s2, "midspan.w_y")
     assert np.max(np.abs(y1 - y2)) > 0.1 * np.max(np.abs(y1 - y1[0]))
-    m1 = beyond.seed_metrics(beyond.Context(out, out / "figures", cases, None, {}, 25.0), s1)
+    m1 = seeds_section.seed_metrics(sections.Context(out, out / "figures", cases, None, {}, 25.0), s1)
     assert 0.0 < m1["sway_half"] < 0.3 and m1["tension_min"] > 1e6
     # the car's vertical comfort is the rail irregularity's: the sea hardly changes it
     q = [cm.value(c, "car.W_quality_az_centre") for c in (s1, s2, reg)]
     assert max(q) - min(q) < 0.01 * min(q), q
-    groups = beyond.sea_groups(beyond.Context(out, out / "figures", cases, None, {}, 25.0))
+    groups = seeds_section.sea_groups(sections.Context(out, out / "figures", cases, None, {}, 25.0))
     assert len(groups) == 1 and len(groups[0].seeds) == 2 and groups[0].regular is reg
 
 
@@ -111,7 +116,7 @@ def test_seeds_change_the_sea_not_the_vertical_ride(seeds):
 def test_oblique_sway_follows_the_beam_on_a_foundation_not_the_first_mode(oblique):
     out, cases, sec = oblique
     _check_section(sec, 3, 2)
-    rows = beyond._oblique_rows(beyond.Context(out, out / "figures", cases, None, {}, 25.0))
+    rows = oblique_section.oblique_rows(sections.Context(out, out / "figures", cases, None, {}, 25.0))
     (items,) = rows.values()
     d = {x["direction"]: x for _, x in items}
     assert d[90.0]["t0"] == pytest.approx(40.0)  # 5 s after the car has left, one whole wave period to go
@@ -127,12 +132,13 @@ def test_oblique_sway_follows_the_beam_on_a_foundation_not_the_first_mode(obliqu
 def test_two_trains_meeting_at_midspan_double_the_heave_and_cancel_the_twist(two_way):
     out, cases, sec = two_way
     _check_section(sec, 3, 3)
-    tws = {x.case.label: x for x in beyond.two_way_cases(beyond.Context(out, out / "figures", cases, None, {}, 25.0))}
+    ctx = sections.Context(out, out / "figures", cases, None, {}, 25.0)
+    tws = {x.case.label: x for x in two_way_section.two_way_cases(ctx)}
     two, alone = tws["still-c1-v100-meet-mid"], tws["still-c1-v100-alone"]
     assert two.delta == 0.0 and two.metrics["trains"] == ["east", "west"]
     assert two.metrics["heave_down"] / alone.metrics["heave_down"] == pytest.approx(2.0, rel=0.05)
     assert two.metrics["twist"] < 0.3 * alone.metrics["twist"]
-    sup = beyond._superposition(two, alone)
+    sup = two_way_section.superposition(two, alone)
     assert sup["heave_err"] < 0.1 and sup["twist_err_of_alone"] < 0.3
 
 
@@ -140,8 +146,8 @@ def test_two_trains_meeting_at_midspan_double_the_heave_and_cancel_the_twist(two
 def test_full_length_frequencies_follow_the_smeared_foundation(full_length):
     out, cases, sec = full_length
     _check_section(sec, 3, 4)
-    rows = {d["case"].label: d for d in beyond.full_length_rows(beyond.Context(out, out / "figures", cases, None, {},
-                                                                                25.0))}
+    ctx = sections.Context(out, out / "figures", cases, None, {}, 25.0)
+    rows = {d["case"].label: d for d in full_length_section.full_length_rows(ctx)}
     short, long_ = rows["L1km-car"], rows["L5km-car"]
     assert long_["L"] == 5000.0 and long_["modes"] == 50
     for d, f in ((short, "sway"), (long_, "sway"), (long_, "heave")):

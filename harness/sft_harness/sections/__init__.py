@@ -10,7 +10,8 @@ puts all sections and all comparison rows together.
 The load-case study (``section = "load_cases"``, the default) is built by
 :mod:`sft_harness.report` itself; the helpers every section shares (key figures of a
 case by path, channels, sweep / time / spectrum / envelope figures) are in
-:mod:`sft_harness.sections.common`.
+:mod:`sft_harness.sections.common`, those the four studies beyond the thesis share (seeds,
+oblique, two_way, full_length) in :mod:`sft_harness.sections.beyond`.
 """
 
 from __future__ import annotations
@@ -29,10 +30,10 @@ MODULES = {
     "irregularity": "irregularity",
     "damping": "damping",
     "serviceability": "serviceability",
-    "seeds": "beyond",
-    "oblique": "beyond",
-    "two_way": "beyond",
-    "full_length": "beyond",
+    "seeds": "seeds",
+    "oblique": "oblique",
+    "two_way": "two_way",
+    "full_length": "full_length",
 }
 
 
