@@ -42,6 +42,9 @@ import numpy as np
 
 from . import Context
 from . import common as cm
+# the case readers every section shares, under the names these studies use
+from .common import car_speed, tunnel_length  # noqa: F401 (re-exported)
+from .common import tunnel_calculated as calc
 from .. import study as studymod
 
 #: The thesis' Sperling indices are in m/s², this factor below Sperling's cm/s² scale
@@ -97,17 +100,6 @@ def spread(vals: Iterable[float | None]) -> dict[str, float] | None:
 def params(c) -> dict[str, Any]:
     """The tunnel's parameters as the case set them (``waves.period``, ``tunnel.n_modes_y`` ...)."""
     return ((c.config.get("tunnel") or {}).get("parameters")) or {}
-
-
-def tunnel_length(c) -> float:
-    """The tunnel's length (m): as resolved for the run, else as configured, else the thesis' 1 km."""
-    return float((c.config.get("resolved") or {}).get("length_m") or (c.config.get("tunnel") or {}).get("length")
-                 or 1000.0)
-
-
-def calc(c, name: str) -> float | None:
-    """One of the tunnel's calculated parameters in summary.json (``section.EI``, ``foundation.kf_y`` ...)."""
-    return cm._num((((c.summary or {}).get("tunnel") or {}).get("calculated") or {}).get(name))
 
 
 def wet_mass(c) -> float:
@@ -166,16 +158,6 @@ def worst_car(c, key: str, train: str | None = None) -> float | None:
     vals = [car_value(c, lab, key) for lab in car_labels(c, train)]
     vals = [v for v in vals if v is not None]
     return max(vals) if vals else None
-
-
-def car_speed(c) -> float | None:
-    """The first car's speed (m/s, unsigned): as it ran, else the case's `speed` axis value."""
-    car = studymod.first_car(c.figures)
-    v = car.get("speed_m_s")
-    if v is None:
-        v = c.values.get("speed")
-        v = v[0] if isinstance(v, list) else v
-    return None if v is None else abs(float(v))
 
 
 # --------------------------------------------------------------------------------------
