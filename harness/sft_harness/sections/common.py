@@ -216,7 +216,8 @@ def sweep_figure(cases: Sequence, path: Path, *, x: str, y: str | Sequence[str],
             sc = sorted(sc, key=lambda c: float(c.values[x]))
             xs = np.array([float(c.values[x]) * xscale for c in sc])
             for yi, key in enumerate(ys):
-                vals = np.array([(value(c, key) if value(c, key) is not None else np.nan) * scale for c in sc])
+                got = [value(c, key) for c in sc]
+                vals = np.array([(np.nan if v is None else v) * scale for v in got])
                 lab = ", ".join(s for s in (fmt_value(series, sv, names),
                                             (ylabels[yi] if ylabels else "") if len(ys) > 1 else "") if s)
                 ax.plot(xs, vals, marker="o", ms=3.5, color=f"C{si % 10}", ls=("-", "--", ":", "-.")[yi % 4],

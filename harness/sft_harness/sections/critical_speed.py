@@ -117,16 +117,23 @@ def quasi_static_max(x: float, offsets: Sequence[float], P: float, L: float, EI:
     return best
 
 
-def peak(xs: Sequence[float], ys: Sequence[float]) -> tuple[float, float, int] | None:
-    """The peak of a sampled curve: (x, y) of the parabola through the largest sample and
-    its two neighbours, its vertex kept within half a sample step of that sample (the
-    sample itself at an end of the range), and the sample's index."""
+def _sampled(xs: Sequence[float], ys: Sequence[float]) -> tuple[np.ndarray, np.ndarray] | None:
+    """The finite samples of a curve sorted by x, as arrays (None when there are none)."""
     pts = sorted((float(x), float(y)) for x, y in zip(xs, ys) if x is not None and y is not None
                  and math.isfinite(float(y)))
     if not pts:
         return None
-    x = np.array([p[0] for p in pts])
-    y = np.array([p[1] for p in pts])
+    return np.array([p[0] for p in pts]), np.array([p[1] for p in pts])
+
+
+def peak(xs: Sequence[float], ys: Sequence[float]) -> tuple[float, float, int] | None:
+    """The peak of a sampled curve: (x, y) of the parabola through the largest sample and
+    its two neighbours, its vertex kept within half a sample step of that sample (the
+    sample itself at an end of the range), and the sample's index."""
+    curve = _sampled(xs, ys)
+    if curve is None:
+        return None
+    x, y = curve
     i = int(np.argmax(y))
     if i == 0 or i == len(x) - 1:
         return float(x[i]), float(y[i]), i
@@ -141,12 +148,10 @@ def peak(xs: Sequence[float], ys: Sequence[float]) -> tuple[float, float, int] |
 def plateau(xs: Sequence[float], ys: Sequence[float], frac: float = 0.98) -> tuple[float, float] | None:
     """The range of x around the largest sample where the curve (linear between the
     samples) stays at or above frac times that sample: how sharply the peak is defined."""
-    pts = sorted((float(x), float(y)) for x, y in zip(xs, ys) if x is not None and y is not None
-                 and math.isfinite(float(y)))
-    if not pts:
+    curve = _sampled(xs, ys)
+    if curve is None:
         return None
-    x = np.array([p[0] for p in pts])
-    y = np.array([p[1] for p in pts])
+    x, y = curve
     i = int(np.argmax(y))
     level = frac * y[i]
     lo, hi = i, i

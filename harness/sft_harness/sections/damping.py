@@ -77,17 +77,26 @@ def _drop(c0, c1, key) -> float | None:
     return None if a is None or b is None or a == 0 else 1.0 - b / a
 
 
+def _ends(cases, group: str, run: float):
+    """The sweep's ζ = 0.05 and 0.5 cases and the relative drop of the ride-quality and
+    ride-comfort indices between them, or None where either case or index is missing
+    (a crossing too short to evaluate)."""
+    sel = _sel(cases, group, run)
+    lo, hi = _at(sel, 0.05), _at(sel, 0.5)
+    if not (lo and hi):
+        return None
+    dq = _drop(lo, hi, "car.W_quality_az_centre")
+    dc = _drop(lo, hi, "car.W_comfort_vertical_az_centre")
+    return None if dq is None or dc is None else (lo, hi, dq, dc)
+
+
 def _compare(cases, runs):
     rows, answers, findings = [], [], {}
     drops = {}
     for run in runs:
-        sec_ = _sel(cases, "secondary", run)
-        lo, hi = _at(sec_, 0.05), _at(sec_, 0.5)
-        if lo and hi:
-            dq = _drop(lo, hi, "car.W_quality_az_centre")
-            dc = _drop(lo, hi, "car.W_comfort_vertical_az_centre")
-            if dq is None or dc is None:  # no comfort figures (a crossing too short to evaluate)
-                continue
+        ends = _ends(cases, "secondary", run)
+        if ends:
+            lo, _, dq, dc = ends
             drops[run] = (dq, dc)
             rows.append([f"ride quality / comfort index drop for ζs2 0.05 -> 0.5 (ten times), {run:g} m/s",
                          "around 50 % (Section 6.7, Fig. 6.16)",
@@ -98,11 +107,9 @@ def _compare(cases, runs):
                          f"{common.f(common.value(lo, 'car.natural_frequency[1]'), '.3f')} Hz, 34 t carbody; 1.065 Hz in"
                          " the thesis' loaded car) to the 1 Hz forcing; how much the index falls depends on how close"
                          " the forcing is to the bounce, which the carbody mass sets (docs/train-car.md)."])
-        heavy = _sel(cases, "secondary-52t", run)
-        hlo, hhi = _at(heavy, 0.05), _at(heavy, 0.5)
-        if hlo and hhi and _drop(hlo, hhi, "car.W_quality_az_centre") is not None:
-            dq52 = _drop(hlo, hhi, "car.W_quality_az_centre")
-            dc52 = _drop(hlo, hhi, "car.W_comfort_vertical_az_centre")
+        heavy = _ends(cases, "secondary-52t", run)
+        if heavy:
+            hlo, _, dq52, dc52 = heavy
             drops52 = findings.setdefault("secondary_drop_10x_52t", {})
             drops52[f"{run:g}"] = (dq52, dc52)
             rows.append([f"the same with the loaded 52 t carbody (bounce"
@@ -113,16 +120,16 @@ def _compare(cases, runs):
                          " with it the 1 Hz forcing sits at the bounce and the secondary damping matters as much as the"
                          " thesis says; with Table 5.10's 34 t the forcing is below the bounce and damping matters"
                          " less. A modelling choice of the input data, not of the physics."])
-        prim = _sel(cases, "primary", run)
-        plo, phi = _at(prim, 0.05), _at(prim, 0.5)
-        if plo and phi and _drop(plo, phi, "car.W_quality_az_centre") is not None:
-            d = _drop(plo, phi, "car.W_quality_az_centre")
+        prim = _ends(cases, "primary", run)
+        if prim:
+            d = prim[2]
             rows.append([f"ride quality for ζs1 0.05 -> 0.5, {run:g} m/s", "'a regular reduction ... not a substantial"
                          " decrease' (Section 6.7)", f"{d * 100:+.0f} % change (centre; positive = lower index)",
                          "agrees" if abs(d) < 0.25 else "differs",
                          "the bogie's mass and the soft secondary suspension isolate the carbody from the primary"
                          " damping at 1 Hz forcing, far below the bogie modes (6.6-6.9 Hz)."])
-        low = _at(sec_, 0.0) or _at(sec_, 0.05)
+        sec_ = _sel(cases, "secondary", run)
+        low, hi = _at(sec_, 0.0) or _at(sec_, 0.05), _at(sec_, 0.5)
         if low and hi:
             p0, p1 = common.spectral_peak(low), common.spectral_peak(hi)
             if p0 and p1:
