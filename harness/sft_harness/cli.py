@@ -89,7 +89,7 @@ def _check_vehicle(a: argparse.Namespace) -> int:
     except Exception as e:
         print(f"sft check-vehicle: cannot read the modelDescription of {a.fmu}: {e}", file=sys.stderr)
         return 2
-    chk = check_vehicle(md, str(a.fmu), names)
+    chk = check_vehicle(md, str(a.fmu), names, assume_si=a.assume_si)
     print(chk.report())
     return 0 if chk.ok else 1
 
@@ -182,12 +182,16 @@ def parser() -> argparse.ArgumentParser:
                                    " carbody outputs and the placement parameters, with causality, type and"
                                    " unit. Prints every problem; exit status 1 if there is any.",
                        epilog="examples:\n  sft check-vehicle dist/SftTrainCar.fmu\n"
-                              "  sft check-vehicle other.fmu --map body.az=carbody.acc_z --map speed=v0",
+                              "  sft check-vehicle other.fmu --map body.az=carbody.acc_z --map speed=v0\n"
+                              "  sft check-vehicle unitless.fmu --assume-si",
                        formatter_class=fmt)
     c.add_argument("fmu", type=Path, help="the vehicle FMU")
     c.add_argument("--map", action="append", metavar="OURS=THEIRS",
                    help="the FMU's name for one of ours (body.az, body.az_front, body.az_rear, body.ay,"
                         " speed, x_start, irregularity.*), as [vehicles.NAME.names] does")
+    c.add_argument("--assume-si", action="store_true",
+                   help="take the variables that declare no unit as SI (listed as a warning), as"
+                        " assume_si = true in [vehicles.NAME] does")
     c.set_defaults(func=_check_vehicle)
 
     s = sub.add_parser("presets", aliases=["list"], help="list the presets, or print one",

@@ -114,6 +114,9 @@ class VehicleType:
     fmu: str = "SftTrainCar"
     parameters: dict[str, Any] = field(default_factory=dict)
     names: dict[str, str] = field(default_factory=dict)
+    #: Take the contract variables that declare no unit as SI (many exporters cannot
+    #: declare units); the run's summary says which (interface.md, third-party vehicles).
+    assume_si: bool = False
 
 
 @dataclass

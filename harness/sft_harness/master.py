@@ -39,6 +39,15 @@ Gauss-Seidel: the tunnel steps first (with the contact positions and forces at
 The tunnel goes first because its inputs include the contact *positions*, which must
 be those at the start of its step.
 
+Units: the master exchanges SI. A vehicle that declares a scaled SI unit for a contract
+variable (mm, kN, km/h: :class:`ports.UnitScale`, from its UnitDefinitions) has that
+variable converted once in the exchange, in both directions: its outputs right after
+its fmi2GetReal (``SI = factor * value + offset``, so the routing, the tunnel and the
+recording see SI) and its inputs right before its fmi2SetReal (``value = (SI - offset)
+/ factor``); the harness' start values for it (speed, start position) likewise. The
+conversions are index arrays built once over the variables that need one; a run whose
+vehicles all declare SI has none and does no per-step work for units.
+
 Start values follow the order of the FMI 2.0 standard (as fmpy does): setupExperiment,
 parameters in the Instantiated state, enterInitializationMode, inputs (coupled: the
 tunnel's static equilibrium sees the wheel forces, the cars their rail), and
@@ -50,7 +59,8 @@ from __future__ import annotations
 import ctypes
 import time
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
+from types import MappingProxyType
+from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
@@ -82,11 +92,15 @@ def _ok(*_args) -> int:
 
 class Participant:
     """Something the master couples: names of what it gives and takes, and how to bind
-    its buffers. Subclasses: :class:`FmuParticipant`, stand-ins in :mod:`standins`."""
+    its buffers. Subclasses: :class:`FmuParticipant`, stand-ins in :mod:`standins`.
+
+    ``units`` maps a name to the conversion of its declared unit to SI (only the
+    names that need one); the master applies it to a vehicle's outputs and inputs."""
 
     name: str
     out_names: list[str]
     in_names: list[str]
+    units: Mapping[str, ports.UnitScale] = MappingProxyType({})
 
     def bind(self, out: np.ndarray, inp: np.ndarray) -> Endpoint:
         raise NotImplementedError
@@ -113,11 +127,13 @@ class FmuParticipant(Participant):
     """An FMU2Slave (through :class:`sft_harness.fmu.Slave`) with raw fmi2GetReal /
     fmi2SetReal / fmi2DoStep function pointers and prebuilt argument arrays."""
 
-    def __init__(self, slave: Slave, out_names: Sequence[str], in_names: Sequence[str]):
+    def __init__(self, slave: Slave, out_names: Sequence[str], in_names: Sequence[str],
+                 units: Mapping[str, ports.UnitScale] | None = None):
         self.slave = slave
         self.name = slave.name
         self.out_names = list(out_names)
         self.in_names = list(in_names)
+        self.units = MappingProxyType(dict(units or {}))
         self._out_vr = (ctypes.c_uint * len(out_names))(*slave.vrs(self.out_names))
         self._in_vr = (ctypes.c_uint * len(in_names))(*slave.vrs(self.in_names))
         self._keep = []  # the ctypes views must outlive the endpoint
@@ -152,6 +168,7 @@ class FmuParticipant(Participant):
         where FMI 2.0 allows setting every input whatever its start attributes."""
         self.slave.call("setupExperiment", None, t0)
         variables = self.slave.variables
+        start_values = {k: self.units[k].from_si(v) if k in self.units else v for k, v in start_values.items()}
         self._inputs = {k: v for k, v in start_values.items()
                         if k in variables and variables[k].causality == "input"}
         params = {k: v for k, v in start_values.items() if k not in self._inputs}
@@ -273,8 +290,11 @@ class Master:
         self.v2t, self.t2v = v2t, t2v
         self.V_out = np.zeros(v_out_off[-1])
         self.T_out = np.zeros(len(self.tunnel.out_names))
+        self._out_to_si = _conversions(self.vehicles, v_out_off, "out_names")
+        self._in_from_si = _conversions(self.vehicles, v_in_off, "in_names")
         # an identity routing onto a leading slice: share the memory instead of copying
-        self.t2v_shared = bool(np.array_equal(t2v, np.arange(t2v.size)))
+        # (not for converted inputs: they are converted in the vehicles' own buffer)
+        self.t2v_shared = bool(np.array_equal(t2v, np.arange(t2v.size))) and self._in_from_si is None
         self.v2t_shared = bool(np.array_equal(v2t, np.arange(v2t.size)))
         self.V_in = self.T_out[: t2v.size] if self.t2v_shared else np.zeros(t2v.size)
         self.T_in = self.V_out[: v2t.size] if self.v2t_shared else np.zeros(v2t.size)
@@ -284,8 +304,15 @@ class Master:
         self._v_out_off = v_out_off
 
     def _route_to_vehicles(self) -> None:
+        """The tunnel's rail state to the vehicles' inputs, in their units."""
         if not self.t2v_shared:
             self.T_out.take(self.t2v, out=self.V_in)
+        if self._in_from_si is not None:
+            _from_si(self.V_in, self._in_from_si)
+
+    def _vehicle_outputs_to_si(self) -> None:
+        if self._out_to_si is not None:
+            _to_si(self.V_out, self._out_to_si)
 
     def _route_to_tunnel(self) -> None:
         if not self.v2t_shared:
@@ -303,6 +330,7 @@ class Master:
             p.enter_initialization()
         for _ in range(init_iterations):
             self._call_all_vehicles("get")
+            self._vehicle_outputs_to_si()
             self._route_to_tunnel()
             self._call(self.T, "set")
             self._call(self.T, "get")
@@ -329,6 +357,7 @@ class Master:
         for ep in self.V:
             self._call(ep, "set")
             self._call(ep, "get")
+        self._vehicle_outputs_to_si()
         self._route_to_tunnel()
         self._call(self.T, "set")
 
@@ -378,6 +407,7 @@ class Master:
         tget, targs, tset, tsargs, tstep, th = T.get, T.get_args, T.set, T.set_args, T.step, T.handle
         vcalls = [(v.get, v.get_args, v.set, v.set_args, v.step, v.handle, v) for v in V]
         jacobi = self.coupling == "jacobi"
+        to_si, from_si = self._out_to_si, self._in_from_si
         avg = self._avg
         acc = np.zeros(avg.size) if avg is not None else None
         take_acc = np.empty(avg.size) if avg is not None else None
@@ -398,6 +428,8 @@ class Master:
                     raise self._fail(T, "fmi2GetReal", status, t + h)
                 if to_vehicles is not None:
                     to_vehicles(t2v, out=V_in)
+                if from_si is not None:
+                    _from_si(V_in, from_si)
                 for g, ga, s, sa, st, hd, ep in vcalls:
                     status = s(*sa)
                     if status > 1:
@@ -409,6 +441,8 @@ class Master:
                     status = g(*ga)
                     if status > 1:
                         raise self._fail(ep, "fmi2GetReal", status, t + h)
+                if to_si is not None:
+                    _to_si(V_out, to_si)
                 if to_tunnel is not None:
                     to_tunnel(v2t, out=T_in)
                 status = tset(*tsargs)
@@ -430,6 +464,40 @@ class Master:
         e = FmiCallError(ep.name, function, status, ep.messages())
         e.time = t
         return e
+
+
+@dataclass(frozen=True)
+class _Conversion:
+    """The entries of a buffer whose values need a unit conversion, and its factors and
+    offsets (``SI = factor * value + offset``)."""
+
+    index: np.ndarray
+    factor: np.ndarray
+    offset: np.ndarray
+
+
+def _conversions(participants: Sequence[Participant], offsets: Sequence[int], which: str) -> _Conversion | None:
+    """The non-identity unit conversions of the participants' `which` ("out_names" or
+    "in_names") over the one buffer they share, or None when there are none."""
+    index, factor, offset = [], [], []
+    for p, start in zip(participants, offsets):
+        for q, name in enumerate(getattr(p, which)):
+            scale = p.units.get(name)
+            if scale is not None and not scale.identity:
+                index.append(start + q)
+                factor.append(scale.factor)
+                offset.append(scale.offset)
+    if not index:
+        return None
+    return _Conversion(np.array(index, dtype=np.intp), np.array(factor), np.array(offset))
+
+
+def _to_si(buf: np.ndarray, c: _Conversion) -> None:
+    buf[c.index] = buf[c.index] * c.factor + c.offset
+
+
+def _from_si(buf: np.ndarray, c: _Conversion) -> None:
+    buf[c.index] = (buf[c.index] - c.offset) / c.factor
 
 
 def _timed(ep: Endpoint, timing: Timing) -> Endpoint:

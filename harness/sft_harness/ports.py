@@ -18,6 +18,13 @@ A vehicle FMU is accepted when every wheel ``1..n`` has all eight variables with
 right causality, type and unit, and when it has the carbody outputs and the placement
 parameters the harness needs (a third-party FMU may call those by its own names; the
 configuration maps them). :func:`check_vehicle` lists *every* problem, not the first.
+
+Units of a vehicle (third-party FMUs as they come): a unit whose UnitDefinition has
+the contract unit's BaseUnit exponents (mm, kN, km/h) is accepted with its factor and
+offset (:class:`UnitScale`), which the master applies once in the exchange; a unit of
+another dimension, or one without a UnitDefinition that is not the contract's own
+name, is refused; a variable without a unit is refused unless the vehicle type says
+``assume_si``, and then taken as SI with a warning. The tunnel's units stay exactly SI.
 """
 
 from __future__ import annotations
@@ -155,9 +162,42 @@ class Problem:
         return f"{self.variable}: {self.reason}"
 
 
+@dataclass(frozen=True)
+class UnitScale:
+    """A declared unit as its UnitDefinition relates it to SI (FMI 2.0 BaseUnit):
+    ``value_SI = factor * value + offset``."""
+
+    unit: str
+    factor: float = 1.0
+    offset: float = 0.0
+
+    @property
+    def identity(self) -> bool:
+        return self.factor == 1.0 and self.offset == 0.0
+
+    def to_si(self, value: float) -> float:
+        return self.factor * value + self.offset
+
+    def from_si(self, value: float) -> float:
+        return (value - self.offset) / self.factor
+
+    def __str__(self) -> str:
+        off = f" + {self.offset:g}" if self.offset else ""
+        return f"'{self.unit}' (SI = {self.factor:g} x value{off})"
+
+
+#: The option that lets a vehicle without units in (check-vehicle and configuration).
+ASSUME_SI_HINT = ("if the FMU works in SI, say so: `assume_si = true` in its [vehicles.NAME] table,"
+                  " or `sft check-vehicle --assume-si`")
+
+
 @dataclass
 class PortCheck:
-    """What :func:`check_vehicle` or :func:`check_tunnel` found."""
+    """What :func:`check_vehicle` or :func:`check_tunnel` found.
+
+    ``scales``: the FMU's variables whose declared unit is a scaled SI unit (mm, kN),
+    with the conversion the master applies; ``unitless``: variables without a unit,
+    taken as SI (``assume_si``); ``warnings``: what a run's summary should say."""
 
     fmu: str
     role: str
@@ -165,10 +205,24 @@ class PortCheck:
     problems: list[Problem] = field(default_factory=list)
     can_apply_irregularity: bool = False
     names: dict[str, str] = field(default_factory=dict)
+    scales: dict[str, UnitScale] = field(default_factory=dict)
+    unitless: list[str] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
         return not self.problems
+
+    @property
+    def warnings(self) -> list[str]:
+        if not self.unitless:
+            return []
+        return [f"{self.fmu}: {len(self.unitless)} variable(s) declare no unit and are taken as SI"
+                f" (assume_si): {', '.join(self.unitless)}"]
+
+    @property
+    def conversions(self) -> list[str]:
+        """One line per converted variable, for the run's notes."""
+        return [f"{self.fmu}: {name} in {scale}, converted by the master" for name, scale in self.scales.items()]
 
     def report(self) -> str:
         if self.ok:
@@ -176,10 +230,16 @@ class PortCheck:
             if self.role == VEHICLE:
                 extra = ("; applies the track irregularity itself" if self.can_apply_irregularity
                          else "; cannot apply the irregularity itself (the tunnel will)")
-            return f"{self.fmu}: OK, a {self.role} with {self.n_contacts} wheel(s){extra}"
+            lines = [f"{self.fmu}: OK, a {self.role} with {self.n_contacts} wheel(s){extra}"]
+            lines += [f"  warning: {w}" for w in self.warnings]
+            lines += [f"  {name}: unit {scale}, converted by the master" for name, scale in self.scales.items()]
+            return "\n".join(lines)
         lines = [f"{self.fmu}: does not meet the {self.role} port contract of interface.md"
                  f" ({len(self.problems)} problem{'s' if len(self.problems) != 1 else ''}):"]
         lines += [f"  {p}" for p in self.problems]
+        no_unit = [p.variable for p in self.problems if p.reason.startswith(_NO_UNIT)]
+        if no_unit:
+            lines.append(f"{len(no_unit)} variable(s) above declare no unit: {ASSUME_SI_HINT}")
         return "\n".join(lines)
 
 
@@ -199,29 +259,77 @@ def effective_unit(var) -> str | None:
     return getattr(dt, "unit", None) if dt is not None else None
 
 
-def _unit_problem(md, var, expected: str) -> str | None:
-    """None if `var`'s unit is `expected` (by name, or by an SI-identical definition)."""
+_NO_UNIT = "has no unit"
+
+
+@dataclass
+class _Units:
+    """How a check treats units: strict SI (the tunnel), or a vehicle's, whose scaled
+    SI units are recorded for conversion and whose missing units may be assumed SI."""
+
+    convert: bool = False
+    assume_si: bool = False
+    scales: dict[str, UnitScale] = field(default_factory=dict)
+    unitless: list[str] = field(default_factory=list)
+
+
+_STRICT_SI = _Units()
+
+
+def _definition(md, unit: str):
+    return next((u for u in getattr(md, "unitDefinitions", []) or [] if u.name == unit), None)
+
+
+def _dimension(exps: Mapping[str, int]) -> str:
+    return ".".join(f"{b}{'' if e == 1 else e}" for b, e in exps.items() if e) or "1"
+
+
+def unit_scale(md, unit: str, expected: str) -> UnitScale | str:
+    """The conversion of `unit` (as the FMU defines it) to the contract's `expected`
+    SI unit, or why there is none: a UnitDefinition's BaseUnit must have the exponents
+    of `expected` (its factor and offset then give the conversion); a unit without one
+    is accepted only under the expected name itself."""
+    base = getattr(_definition(md, unit), "baseUnit", None)
+    if base is None:
+        if unit == expected:
+            return UnitScale(unit)
+        return (f"unit '{unit}' has no UnitDefinition with a BaseUnit in the modelDescription: it cannot"
+                f" be converted to '{expected}'")
+    exps = {b: int(getattr(base, b, 0) or 0) for b in _BASE}
+    want = {b: SI_UNITS.get(expected, {}).get(b, 0) for b in _BASE}
+    if exps != want:
+        return (f"unit '{unit}' is of dimension {_dimension(exps)}, not that of '{expected}'"
+                f" ({_dimension(want)})")
+    factor = float(base.factor if base.factor is not None else 1.0)
+    offset = float(base.offset or 0.0)
+    if not (factor != 0.0 and abs(factor) < float("inf") and abs(offset) < float("inf")):
+        return f"unit '{unit}': BaseUnit factor {factor:g} / offset {offset:g} is no conversion to '{expected}'"
+    return UnitScale(unit, factor, offset)
+
+
+def _unit_problem(md, var, expected: str, units: _Units) -> str | None:
+    """None if `var`'s unit is acceptable as `expected` under `units` (recording a
+    conversion or a missing unit there), else why not."""
     unit = effective_unit(var)
     if unit is None:
-        return f"has no unit, expected '{expected}'"
-    if unit == expected:
-        return None
-    definition = next((u for u in getattr(md, "unitDefinitions", []) or [] if u.name == unit), None)
-    base = getattr(definition, "baseUnit", None)
-    if base is not None:
-        exps = {b: getattr(base, b, 0) or 0 for b in _BASE}
-        want = {b: SI_UNITS.get(expected, {}).get(b, 0) for b in _BASE}
-        factor, offset = float(base.factor or 1.0), float(base.offset or 0.0)
-        if exps == want and factor == 1.0 and offset == 0.0:
+        if units.assume_si:
+            units.unitless.append(var.name)
             return None
-        if exps == want:
-            return (f"unit '{unit}' (= {factor:g} {expected}{f' + {offset:g}' if offset else ''}),"
-                    f" expected '{expected}' (SI, no scaling)")
-    return f"unit '{unit}', expected '{expected}'"
+        return f"{_NO_UNIT}, expected '{expected}'"
+    scale = unit_scale(md, unit, expected)
+    if isinstance(scale, str):
+        return scale
+    if scale.identity:
+        return None
+    if not units.convert:
+        return f"unit {scale}, expected '{expected}' (SI, no scaling)"
+    units.scales[var.name] = scale
+    return None
 
 
 def _check_variable(md, variables: Mapping[str, object], name: str, causality: str, vtype: str,
-                    unit: str | None, meaning: str, shown_as: str | None = None) -> list[Problem]:
+                    unit: str | None, meaning: str, shown_as: str | None = None,
+                    units: _Units = _STRICT_SI) -> list[Problem]:
     label = shown_as or name
     var = variables.get(name)
     if var is None:
@@ -234,7 +342,7 @@ def _check_variable(md, variables: Mapping[str, object], name: str, causality: s
     if actual_type != vtype:
         problems.append(Problem(label, f"type {var.type}, expected {vtype}"))
     elif unit is not None:
-        why = _unit_problem(md, var, unit)
+        why = _unit_problem(md, var, unit, units)
         if why:
             problems.append(Problem(label, why))
     return problems
@@ -253,24 +361,28 @@ def indices(variables: Iterable[str], prefix: str) -> list[int]:
     return sorted(found)
 
 
-def _contact_problems(md, variables, prefix: str, side: str, count: int) -> list[Problem]:
+def _contact_problems(md, variables, prefix: str, side: str, count: int,
+                      units: _Units = _STRICT_SI) -> list[Problem]:
     problems = []
     for k in range(1, count + 1):
         for s in CONTACT_SIGNALS:
             causality = "output" if s.driven_by == side else "input"
             name = f"{prefix}[{k}].{s.suffix}"
             problems += _check_variable(md, variables, name, causality, "Real", s.unit,
-                                        f"{s.meaning}")
+                                        f"{s.meaning}", units=units)
     return problems
 
 
-def check_vehicle(md, fmu: str = "vehicle FMU", names: Mapping[str, str] | None = None) -> PortCheck:
+def check_vehicle(md, fmu: str = "vehicle FMU", names: Mapping[str, str] | None = None,
+                  assume_si: bool = False) -> PortCheck:
     """Check a vehicle's model description against the contract.
 
     ``names`` maps the harness' names (``body.az``, ``speed``, ...) to the FMU's own,
-    for third-party vehicles; unmapped names are looked up as they are.
+    for third-party vehicles; unmapped names are looked up as they are. ``assume_si``
+    takes the variables that declare no unit as SI (the check lists them).
     """
     names = dict(names or {})
+    units = _Units(convert=True, assume_si=assume_si)
     variables = {v.name: v for v in md.modelVariables}
     ours = {p.name for p in CARBODY_OUTPUTS + PLACEMENT_PARAMETERS + IRREGULARITY_PARAMETERS}
     problems = [Problem(k, f"is not a name the harness maps (known: {', '.join(sorted(ours))})")
@@ -284,20 +396,21 @@ def check_vehicle(md, fmu: str = "vehicle FMU", names: Mapping[str, str] | None 
         n = max(wheels)
         if n > MAX_CONTACTS:
             problems.append(Problem(f"wheel[{n}]", f"more wheels than the tunnel's {MAX_CONTACTS} contacts"))
-        problems += _contact_problems(md, variables, "wheel", VEHICLE, n)
+        problems += _contact_problems(md, variables, "wheel", VEHICLE, n, units)
     for p in CARBODY_OUTPUTS + PLACEMENT_PARAMETERS:
         theirs = names.get(p.name, p.name)
         shown = p.name if theirs == p.name else f"{p.name} (mapped to '{theirs}')"
-        problems += _check_variable(md, variables, theirs, p.causality, p.type, p.unit, p.meaning, shown)
+        problems += _check_variable(md, variables, theirs, p.causality, p.type, p.unit, p.meaning, shown, units)
     irr_names = [names.get(p.name, p.name) for p in IRREGULARITY_PARAMETERS]
     can_apply = all(n_ in variables for n_ in irr_names)
     if can_apply:
         for p, theirs in zip(IRREGULARITY_PARAMETERS, irr_names):
-            problems += _check_variable(md, variables, theirs, p.causality, p.type, p.unit, p.meaning)
+            problems += _check_variable(md, variables, theirs, p.causality, p.type, p.unit, p.meaning, units=units)
     resolved = {p.name: names.get(p.name, p.name)
                 for p in CARBODY_OUTPUTS + PLACEMENT_PARAMETERS + IRREGULARITY_PARAMETERS}
     return PortCheck(fmu=fmu, role=VEHICLE, n_contacts=n, problems=problems,
-                     can_apply_irregularity=can_apply, names=resolved)
+                     can_apply_irregularity=can_apply, names=resolved,
+                     scales=dict(units.scales), unitless=list(units.unitless))
 
 
 # --------------------------------------------------------------------------------------

@@ -147,9 +147,10 @@ def plan(cfg: Config) -> Plan:
         vt = cfg.vehicles[name]
         path = cfgmod.fmu_path(vt.fmu, cfg.base_dirs.get(f"vehicles.{name}"))
         md = _read_md(path, f"[vehicles.{name}]")
-        chk = ports.check_vehicle(md, str(path), vt.names)
+        chk = ports.check_vehicle(md, str(path), vt.names, assume_si=vt.assume_si)
         if not chk.ok:
             raise ports.PortContractError(chk)
+        notes += [f"warning: {w}" for w in chk.warnings] + chk.conversions
         vehicle_fmus[name], vehicle_mds[name], checks[name] = path, md, chk
         vparams[name] = cfgmod.check_parameters(md, vt.parameters, f"[vehicles.{name}.parameters]",
                                                 _vehicle_reserved(chk.names))
@@ -375,7 +376,7 @@ def execute(p: Plan, progress=None, profile: bool = False, tunnel_factory=None) 
                 theirs = [x for x in theirs if not _wheel_beyond(x, n)]
                 labels = [x for x in labels if not _wheel_beyond(x, n)]
                 fp = FmuParticipant(vs, theirs, [ports.wheel_name(k, s) for k in range(1, n + 1)
-                                                 for s in ports.routed_pairs(ports.TUNNEL)])
+                                                 for s in ports.routed_pairs(ports.TUNNEL)], units=chk.scales)
                 fp.labels = labels
                 vehicles.append(fp)
             m = Master(tunnel, vehicles, [cp.contacts for cp in p.cars], t0=p.t0, h=p.h,

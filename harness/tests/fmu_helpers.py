@@ -38,9 +38,9 @@ SPRUNG_NAMES = {"body.az": "carbody.acc_z", "body.az_front": "carbody.acc_z_fron
                 "body.az_rear": "carbody.acc_z_rear", "body.ay": "carbody.acc_y", "speed": "v0", "x_start": "x0"}
 
 
-def _declare_units(xml: str) -> str:
-    xml = re.sub(r"(<CoSimulation[^>]*/>)", r"\1" + _DEFS, xml, count=1)
-    for name, unit in _UNITS.items():
+def _declare_units(xml: str, units: dict[str, str] = _UNITS, definitions: str = _DEFS) -> str:
+    xml = re.sub(r"(<CoSimulation[^>]*/>)", r"\1" + definitions, xml, count=1)
+    for name, unit in units.items():
         pat = re.compile(r'(<ScalarVariable name="' + re.escape(name) + r'"[^>]*>\s*<Real)')
         xml, n = pat.subn(r'\1 unit="' + unit + '"', xml)
         assert n == 1, name

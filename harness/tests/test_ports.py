@@ -17,15 +17,22 @@ def _rename(var: str, new: str):
     return lambda xml: xml.replace(f'name="{var}"', f'name="{new}"', 1)
 
 
-def _unit_mm(var: str):
+def _unit(var: str, unit: str, definition: str | None):
+    """Declare `var`'s unit as `unit`, with `definition` (a <Unit> element) added to the
+    UnitDefinitions, or none."""
     def edit(xml: str) -> str:
-        xml = xml.replace('<Unit name="m"><BaseUnit m="1"/></Unit>',
-                          '<Unit name="m"><BaseUnit m="1"/></Unit><Unit name="mm"><BaseUnit m="1" factor="0.001"/></Unit>', 1)
-        pat = re.compile(r'(<ScalarVariable name="' + re.escape(var) + r'".*?<Real unit=")m(")', re.S)
-        xml, n = pat.subn(r"\1mm\2", xml, count=1)
+        if definition:
+            xml = xml.replace('<Unit name="m"><BaseUnit m="1"/></Unit>',
+                              '<Unit name="m"><BaseUnit m="1"/></Unit>' + definition, 1)
+        pat = re.compile(r'(<ScalarVariable name="' + re.escape(var) + r'".*?<Real unit=")[^"]*(")', re.S)
+        xml, n = pat.subn(r"\g<1>" + unit + r"\2", xml, count=1)
         assert n == 1
         return xml
     return edit
+
+
+def _unit_mm(var: str):
+    return _unit(var, "mm", '<Unit name="mm"><BaseUnit m="1" factor="0.001"/></Unit>')
 
 
 def test_train_car_meets_the_contract(car_fmu):
@@ -42,21 +49,53 @@ def test_missing_wheel_output_is_named(edited_car):
         "wheel[2].Fz: missing (expected output Real in N: vertical force on the rail, + downward)"]
 
 
-def test_unit_in_mm_is_named(edited_car):
+def test_unit_in_mm_is_converted_not_refused(edited_car):
+    """Before: refused ("unit 'mm' (= 0.001 m), expected 'm' (SI, no scaling)")."""
     fmu = edited_car(_unit_mm("wheel[1].z"))
     chk = ports.check_vehicle(read_model_description(str(fmu)), str(fmu))
+    assert chk.ok, chk.report()
+    assert chk.scales == {"wheel[1].z": ports.UnitScale("mm", 0.001, 0.0)}
+    assert "wheel[1].z: unit 'mm' (SI = 0.001 x value), converted by the master" in chk.report()
+
+
+def test_scaled_units_with_factor_and_offset_are_exact():
+    kmh = ports.UnitScale("km/h", 1 / 3.6)
+    assert kmh.to_si(360.0) == 100.0 and kmh.from_si(100.0) == 360.0
+    shifted = ports.UnitScale("m_datum", 0.001, 2.5)       # mm from a datum 2.5 m below
+    assert shifted.to_si(500.0) == 3.0 and shifted.from_si(3.0) == 500.0
+    assert ports.UnitScale("m").identity and not kmh.identity
+
+
+@pytest.mark.parametrize("unit, definition, reason", [
+    ("s", None, "unit 's' is of dimension s, not that of 'm' (m)"),
+    ("N", None, "unit 'N' is of dimension kg.m.s-2, not that of 'm' (m)"),
+    # fmpy itself refuses a unit missing from the UnitDefinitions; one defined without a
+    # BaseUnit says nothing of what it is
+    ("furlong", '<Unit name="furlong"/>', "unit 'furlong' has no UnitDefinition with a BaseUnit in the modelDescription:"
+                      " it cannot be converted to 'm'"),
+])
+def test_a_dimensionally_wrong_or_unknown_unit_is_refused_by_name(edited_car, unit, definition, reason):
+    fmu = edited_car(_unit("wheel[2].y", unit, definition))
+    chk = ports.check_vehicle(read_model_description(str(fmu)), str(fmu))
+    assert [str(p) for p in chk.problems] == [f"wheel[2].y: {reason}"]
+
+
+def test_the_tunnel_stays_strictly_si(tunnel_fmu, tmp_path):
+    from fmu_helpers import edit_fmu
+    fmu = edit_fmu(tunnel_fmu, tmp_path / "TunnelMM.fmu", _unit_mm("contact[1].z"))
+    chk = ports.check_tunnel(read_model_description(str(fmu)), str(fmu))
     assert [str(p) for p in chk.problems] == [
-        "wheel[1].z: unit 'mm' (= 0.001 m), expected 'm' (SI, no scaling)"]
+        "contact[1].z: unit 'mm' (SI = 0.001 x value), expected 'm' (SI, no scaling)"]
 
 
 def test_wrong_causality_and_every_problem_listed(edited_car):
     def edit(xml):
-        xml = _unit_mm("wheel[3].y")(xml)
+        xml = _unit("wheel[3].y", "s", None)(xml)
         xml = _rename("wheel[4].vx", "wheel[4].speed")(xml)
         return re.sub(r'(name="body.ay"[^>]*causality=")output(")', r"\1local\2", xml)
     fmu = edited_car(edit)
     problems = [str(p) for p in ports.check_vehicle(read_model_description(str(fmu))).problems]
-    assert "wheel[3].y: unit 'mm' (= 0.001 m), expected 'm' (SI, no scaling)" in problems
+    assert "wheel[3].y: unit 's' is of dimension s, not that of 'm' (m)" in problems
     assert any(p.startswith("wheel[4].vx: missing (expected output Real in m/s") for p in problems)
     assert "body.ay: causality 'local', expected 'output'" in problems
     assert len(problems) == 3

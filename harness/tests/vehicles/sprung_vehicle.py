@@ -11,6 +11,10 @@ integrates with its own scheme. Physics (z up, from the static equilibrium):
 
 `fail_at` >= 0 makes fmi2DoStep fail from that time on (pythonfmu turns the False into
 fmi2Discard), for the bad-input tests.
+
+`length_unit`, `force_unit` and `speed_unit` (SI per unit of the FMU, default 1) make it
+exchange its wheel signals and take its placement parameters in other units (mm, kN,
+km/h), as some exporters do; the tests declare those units in its modelDescription.
 """
 
 import math
@@ -29,18 +33,22 @@ class SprungVehicle(Fmi2Slave):
         super().__init__(**kwargs)
         self.M, self.k, self.c, self.g = 5750.0, 1.595e6, 0.0, 9.81
         self.v0, self.x0, self.fail_at, self.max_substep = 27.7778, 0.0, -1.0, 2.5e-4
+        self.length_unit = self.force_unit = self.speed_unit = 1.0
         self.u = {s: 0.0 for s in _IN}
         self.zs = self.vs = 0.0
         self.t = 0.0
         par = dict(causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed)
         for name, attr in (("mass", "M"), ("stiffness", "k"), ("damping", "c"), ("gravity", "g"),
-                           ("v0", "v0"), ("x0", "x0"), ("fail_at", "fail_at"), ("max_substep", "max_substep")):
+                           ("v0", "v0"), ("x0", "x0"), ("fail_at", "fail_at"), ("max_substep", "max_substep"),
+                           ("length_unit", "length_unit"), ("force_unit", "force_unit"),
+                           ("speed_unit", "speed_unit")):
             self.register_variable(Real(name, **par, getter=self._getter(attr), setter=self._setter(attr)),
                                    nested=False)
         for s in _IN:
             self.register_variable(Real(f"wheel[1].{s}", causality=Fmi2Causality.input,
                                         getter=self._in_getter(s), setter=self._in_setter(s)), nested=False)
-        outputs = {"x": self._x, "vx": lambda: self.v0, "Fz": self._fz, "Fy": lambda: 0.0}
+        outputs = {"x": lambda: self._x() / self.length_unit, "vx": lambda: self._speed() / self.length_unit,
+                   "Fz": lambda: self._fz() / self.force_unit, "Fy": lambda: 0.0}
         for s in _OUT:
             self.register_variable(Real(f"wheel[1].{s}", causality=Fmi2Causality.output, getter=outputs[s]),
                                    nested=False)
@@ -56,15 +64,18 @@ class SprungVehicle(Fmi2Slave):
         return lambda v: setattr(self, attr, v)
 
     def _in_getter(self, s):
-        return lambda: self.u[s]
+        return lambda: self.u[s] / self.length_unit
 
     def _in_setter(self, s):
         def set_(v):
-            self.u[s] = v
+            self.u[s] = v * self.length_unit   # held in SI
         return set_
 
+    def _speed(self):
+        return self.v0 * self.speed_unit
+
     def _x(self):
-        return self.x0 + self.v0 * self.t
+        return self.x0 * self.length_unit + self._speed() * self.t
 
     def _spring(self, zw, vw, zs, vs):
         return self.k * (zw - zs) + self.c * (vw - vs)
