@@ -322,3 +322,39 @@ def test_wheel_groups_connect_to_contact_groups():
                 assert {cvars[ra].causality, tvars[rb].causality} == {"input", "output"}
             n += 1
     assert n == 3 * 4 * 6  # 4 wheels x 6 groups (position, speed, 2 ports, 2 rates), 3 contacts
+
+
+def _literal_child(node, tag: str):
+    """The first child element named `tag` literally (prefix included), as pugixml's
+    ``node.child(tag)`` finds it in OMSimulator's SSD reader."""
+    return next((c for c in node.childNodes if c.nodeType == c.ELEMENT_NODE and c.tagName == tag), None)
+
+
+def test_the_system_carries_the_annotation_omsimulator_reads(case_ssp):
+    """OMSimulator takes a system's type only from its own vendor annotation; without it
+    the package is refused. The lookups are those of OMSimulator's SSD reader
+    (src/OMSimulatorLib/Model.cpp getSystemType/getSystemTypeHelper, System.cpp and
+    SystemWC.cpp importFromSSD_SimulationInformation/setSolverMethod): by literal tag
+    names, the first ssc:Annotation of the system, its type "org.openmodelica", and a
+    FixedStepMaster whose description is a master it knows."""
+    from xml.dom import minidom
+
+    system, path = case_ssp
+    with zipfile.ZipFile(path) as z:
+        doc = minidom.parseString(z.read("SystemStructure.ssd"))
+    root = doc.documentElement
+    assert root.getAttribute("version") == "1.0"          # the reader's sspVersion
+    assert root.getAttribute("xmlns:oms") == ssp.OMS
+    sysel = _literal_child(root, "ssd:System")
+    annotation = _literal_child(_literal_child(sysel, "ssd:Annotations"), "ssc:Annotation")
+    assert annotation.getAttribute("type") == "org.openmodelica"
+    info = _literal_child(_literal_child(annotation, "oms:Annotations"), "oms:SimulationInformation")
+    master = _literal_child(info, "oms:FixedStepMaster")
+    assert master.getAttribute("description") == "oms-ma"   # SystemWC::setSolverMethod: fixed-step master
+    assert float(master.getAttribute("stepSize")) == system.step == 0.005
+    assert float(master.getAttribute("relativeTolerance")) > 0.0
+    # a weakly coupled system holds nothing else OMSimulator would read as a solver
+    assert [c.tagName for c in info.childNodes if c.nodeType == c.ELEMENT_NODE] == ["oms:FixedStepMaster"]
+    # the vendor annotation ends the system, where the SSP 1.0 schema puts Annotations
+    last = [c for c in sysel.childNodes if c.nodeType == c.ELEMENT_NODE][-1]
+    assert last.tagName == "ssd:Annotations"

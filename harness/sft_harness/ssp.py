@@ -21,10 +21,12 @@ master, from the one declaration of the port contract in :mod:`sft_harness.ports
 wheel k of car i to contact j of the tunnel, the vehicle-driven signals (x, vx, Fz,
 Fy) one way and the tunnel-driven ones (z, vz, y, vy) the other.
 
-The communication step is declared twice: as the OSP annotation on the
-DefaultExperiment (``osp:FixedStepAlgorithm baseStepSize``, which libcosim reads) and
-in the system's description; SSP 1.0 has no element for it, nor for the coupling
-scheme (Jacobi or Gauss-Seidel), which is the master's choice.
+The communication step is declared three times: as the OSP annotation on the
+DefaultExperiment (``osp:FixedStepAlgorithm baseStepSize``, which libcosim reads), as
+OMSimulator's annotation on the system (``oms:FixedStepMaster stepSize``, see
+:func:`_openmodelica_annotation`) and in the system's description; SSP 1.0 has no
+element for it, nor for the coupling scheme (Jacobi or Gauss-Seidel), which is the
+master's choice. Each engine ignores the other's vendor annotation.
 
 Two choices for the engines that read SSP 1.0 (libcosim 0.0.6, ecos 0.7, fmpy 0.3):
 
@@ -63,9 +65,15 @@ SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 SSV = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 OSP_SSP = "http://opensimulationplatform.com/SSP/OSPAnnotations"
 OSP_MD = "https://open-simulation-platform.com/OspModelDescription/1.0.0"
-# libcosim and ecos match the prefixed tag names literally: the prefixes are part of
-# what they read.
-_PREFIXES = {"ssd": SSD, "ssc": SSC, "ssv": SSV, "osp": OSP_SSP}
+#: The namespace OMSimulator declares for its own annotations (its SSD writer).
+OMS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+#: The annotation type OMSimulator reads its system settings from.
+OMS_ANNOTATION_TYPE = "org.openmodelica"
+#: OMSimulator's name for its fixed-step co-simulation master.
+OMS_FIXED_STEP_MASTER = "oms-ma"
+# libcosim, ecos and OMSimulator match the prefixed tag names literally: the prefixes
+# are part of what they read.
+_PREFIXES = {"ssd": SSD, "ssc": SSC, "ssv": SSV, "osp": OSP_SSP, "oms": OMS}
 
 _EPOCH = (2020, 1, 1, 0, 0, 0)
 _BASE = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
@@ -302,6 +310,7 @@ def ssd_xml(system: System) -> bytes:
     for k in system.connections:
         ET.SubElement(cons, _q(SSD, "Connection"), startElement=k.start_element, startConnector=k.start_connector,
                       endElement=k.end_element, endConnector=k.end_connector)
+    _openmodelica_annotation(sysel, system.step)
     units = {k.unit for c in system.components for k in c.connectors if k.unit}
     ue = ET.SubElement(root, _q(SSD, "Units"))
     for u in _units_of(system.components, units):
@@ -312,6 +321,26 @@ def ssd_xml(system: System) -> bytes:
     ET.SubElement(ET.SubElement(an, _q(OSP_SSP, "Algorithm")), _q(OSP_SSP, "FixedStepAlgorithm"),
                   baseStepSize=_num(system.step))
     return _document(root)
+
+
+def _openmodelica_annotation(sysel, step: float) -> None:
+    """The system's type for OMSimulator: a weakly coupled (co-simulation) system with
+    its fixed-step master at the communication step.
+
+    SSP 1.0 has no element for a system's master, so OMSimulator takes it only from its
+    own vendor annotation and refuses a system without it. Its SSD reader
+    (OMSimulatorLib/Model.cpp, ``getSystemType``; System.cpp and SystemWC.cpp,
+    ``importFromSSD_SimulationInformation``) looks, by the literal prefixed names, for
+    ``ssd:Annotations/ssc:Annotation[@type="org.openmodelica"]/oms:Annotations/
+    oms:SimulationInformation/oms:FixedStepMaster``, whose non-empty ``description``
+    names the master (``oms-ma``) and ``stepSize`` the step; it reads
+    ``relativeTolerance`` too, which a fixed-step master does not use (OMSimulator
+    writes its default, 1e-4). SSP allows vendor annotations at the end of a system;
+    the other engines skip annotations of types they do not know."""
+    an = ET.SubElement(ET.SubElement(sysel, _q(SSD, "Annotations")), _q(SSC, "Annotation"), type=OMS_ANNOTATION_TYPE)
+    info = ET.SubElement(ET.SubElement(an, _q(OMS, "Annotations")), _q(OMS, "SimulationInformation"))
+    ET.SubElement(info, _q(OMS, "FixedStepMaster"), description=OMS_FIXED_STEP_MASTER, stepSize=_num(step),
+                  relativeTolerance="0.0001")
 
 
 def _document(root) -> bytes:
