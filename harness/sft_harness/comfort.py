@@ -1,9 +1,11 @@
 """Comfort, motion-sickness and serviceability metrics of a train crossing the SFT.
 
 Everything here is a pure function of numpy arrays (accelerations in m/s^2, sampled
-evenly at ``fs`` Hz) returning plain floats or small dataclasses.  The procedures follow
-``shared/spec/comfort.md``; ``docs/comfort.md`` explains each metric, its units and the
-choices made where the thesis is silent.
+evenly at ``fs`` Hz) returning plain floats or small dataclasses.  The procedures are
+those the thesis ("Dynamic Fluid-Structure-Vehicle-Interaction Analysis for Submerged
+Floating Tunnels: a Comfort Assessment", master's thesis) and the standards it draws on
+define; ``docs/comfort.md`` states each of them, with its units, constants, test values
+and the choices made where the thesis is silent.
 
 Contents
 --------
@@ -227,7 +229,7 @@ def b_ride_quality(f: Any) -> np.ndarray:
 
     ``B = 1.14 sqrt( ((1-0.056 f^2)^2 + (0.645 f)^2) * 3.55 f^2 /
     ( ((1-0.252 f^2)^2 + (1.547 f - 0.00444 f^3)^2) * (1 + 3.55 f^2) ) )``,
-    with ``f`` in Hz, grouped exactly as in comfort.md.
+    with ``f`` in Hz, grouped exactly as in docs/comfort.md.
     """
     f = np.asarray(f, dtype=float)
     f2 = f * f
@@ -421,7 +423,7 @@ def sperling_class(wz: float, kind: str = "quality") -> str:
 
 @dataclass(frozen=True)
 class WeightingParams:
-    """Parameters of ``H(s) = K Hh Hl Ht Hs`` (comfort.md table); frequencies in Hz.
+    """Parameters of ``H(s) = K Hh Hl Ht Hs`` (the table of docs/comfort.md); frequencies in Hz.
 
     ``f5 = None`` means no step stage (Hs = 1); ``f3 = inf`` means Ht has no zero.
     Hs is the upward step with gain 1 at high frequency (``(f5/f6)^2`` at DC).

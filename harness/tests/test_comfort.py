@@ -1,7 +1,8 @@
-"""Tests of sft_harness.comfort against the spec's vectors and independent computations.
+"""Tests of sft_harness.comfort against the test vectors of docs/comfort.md and
+independent computations.
 
 Every reference value is computed here from first principles (formulas transcribed from
-shared/spec/comfort.md, closed-form spectra, scipy's own filter design), not by calling
+docs/comfort.md, closed-form spectra, scipy's own filter design), not by calling
 the function under test a second way.
 """
 
@@ -24,7 +25,7 @@ FS = 200.0
 
 
 # ----------------------------------------------------------------------------------
-# Independent transcriptions of comfort.md (used as references)
+# Independent transcriptions of docs/comfort.md (used as references)
 # ----------------------------------------------------------------------------------
 
 
@@ -48,7 +49,7 @@ REF_B = {
     "comfort_lateral": lambda f: ref_b_comfort(f, 0.737),
 }
 
-# comfort.md table: f1, f2, f3, f4, Q4, f5, Q5, f6, Q6, K  (Hs with gain 1 at HF)
+# docs/comfort.md table: f1, f2, f3, f4, Q4, f5, Q5, f6, Q6, K  (Hs with gain 1 at HF)
 REF_TABLE = {
     "Wb": (0.4, 100, 16, 16, 0.63, 2.5, 0.8, 4, 0.8, 1.024),
     "Wd": (0.4, 100, 2, 2, 0.63, None, None, None, None, 1.0),
@@ -93,7 +94,7 @@ def tone_wz(amplitude, freq, index):
 
 
 # ----------------------------------------------------------------------------------
-# Sperling: spec test vectors, both methods
+# Sperling: the test vectors of docs/comfort.md, both methods
 # ----------------------------------------------------------------------------------
 
 VECTORS = [
@@ -293,7 +294,7 @@ def test_prewarped_bilinear_beats_plain_bilinear():
     z, p, k = signal.bilinear_zpk(np.roots(num), np.roots(den), num[0] / den[0], 200.0)
     _, h_plain = signal.freqz_zpk(z, p, k, worN=f, fs=200.0)
     plain = abs(h_plain[0]) / ref_gain("Wb", f)[0]
-    assert 0.97 < plain < 0.99  # comfort.md: "2% low at 20 Hz"
+    assert 0.97 < plain < 0.99  # docs/comfort.md: without pre-warping Wb is 2.5 % low at 20 Hz
     fr = np.linspace(0.02, 20.0, 1000)
     _, h_warp = signal.sosfreqz(cf.weighting_sos("Wb", 200.0, "bilinear"), worN=fr, fs=200.0)
     assert np.max(np.abs(np.abs(h_warp) / ref_gain("Wb", fr) - 1)) < 0.01
