@@ -177,6 +177,16 @@ def _real_outputs(md, names: Iterable[str]) -> list[Connector]:
     return out
 
 
+def _scaled_units_refusal(vehicle: str, chk: ports.PortCheck) -> str:
+    """Why a vehicle in scaled SI units (converted by the harness' master) cannot go
+    into a package: the connections would rest on each engine applying SSP's unit
+    conversion between connectors, which not all do (fmpy's SSP simulator does not)."""
+    listed = ", ".join(f"{n} in '{s.unit}'" for n, s in chk.scales.items())
+    return (f"[vehicles.{vehicle}] declares scaled units ({listed}): the harness converts them, but in an"
+            " SSP package the conversion would be left to each engine, and not every engine applies it;"
+            " export a vehicle that declares SI units")
+
+
 def system_of(source: str | Path | Config) -> System:
     """The system a run of `source` (file, preset name or Config) couples."""
     from . import config as cfgmod
@@ -203,6 +213,8 @@ def system_of(source: str | Path | Config) -> System:
     taken = {"tunnel"}
     for cp in p.cars:
         md, chk = p.vehicle_mds[cp.vehicle], p.vehicle_checks[cp.vehicle]
+        if chk.scales:
+            raise SspError(_scaled_units_refusal(cp.vehicle, chk))
         vvars = _variables(md)
         name = component_name(cp.label)
         if name in taken:

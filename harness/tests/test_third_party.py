@@ -229,3 +229,24 @@ def test_a_wrong_or_unknown_unit_is_still_refused(tmp_path, unitless_vehicle_fmu
         _plan(tmp_path, _rigid_case(fmu, assume_si=True))
     assert f"  wheel[1].Fz: {reason}" in str(e.value)
     assert "1 problem)" in str(e.value)
+
+
+def _tunnel_case(fmu, *, assume_si: bool | None = None, parameters: dict | None = None) -> str:
+    """The Yang-Yau beam (SftTunnel) with the Python vehicle, for the SSP export."""
+    text = _rigid_case(fmu, assume_si=assume_si, parameters=parameters)
+    return 'preset = "yang-yau"\n' + text[text.index("[vehicles.py]"):].replace("entry_time = 1.0", "x_start = 0.0")
+
+
+@pytest.mark.needs_tunnel
+def test_ssp_export_of_a_unitless_vehicle_and_refusal_of_a_scaled_one(tmp_path, tunnel_fmu, unitless_vehicle_fmu,
+                                                                     mm_vehicle_fmu):
+    from sft_harness import ssp
+    cfg = _plan(tmp_path, _tunnel_case(unitless_vehicle_fmu, assume_si=True), "u.toml").config
+    ssp.export_ssp(cfg, tmp_path / "unitless.ssp")
+    assert ssp.validate_ssp(tmp_path / "unitless.ssp") == []
+    cfg = _plan(tmp_path, _tunnel_case(mm_vehicle_fmu, parameters=_MM_PARAMETERS), "mm.toml").config
+    with pytest.raises(ssp.SspError) as e:
+        ssp.export_ssp(cfg, tmp_path / "mm.ssp")
+    assert "[vehicles.py] declares scaled units (wheel[1].x in 'mm'" in str(e.value)
+    assert "wheel[1].Fz in 'kN'" in str(e.value) and "v0 in 'km/h'" in str(e.value)
+    assert not (tmp_path / "mm.ssp").exists()
