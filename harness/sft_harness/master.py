@@ -396,8 +396,9 @@ class Master:
 
     def _steps(self, T: Endpoint, V: list[Endpoint], first: int, last: int) -> None:
         """The steps up to records `first`..`last-1`, recording each: the calls, the
-        routing copies (none where the buffers are shared) and two row copies per record;
-        everything else is bound here, once a chunk."""
+        routing copies (none where the buffers are shared), the unit conversions (none
+        for vehicles in SI) and two row copies per record; everything else is bound
+        here, once a chunk."""
         t0, h, every = self.t0, self.h, self.every
         V_out, V_in, T_out, T_in = self.V_out, self.V_in, self.T_out, self.T_in
         to_vehicles = None if self.t2v_shared else T_out.take
