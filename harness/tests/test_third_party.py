@@ -250,3 +250,18 @@ def test_ssp_export_of_a_unitless_vehicle_and_refusal_of_a_scaled_one(tmp_path, 
     assert "[vehicles.py] declares scaled units (wheel[1].x in 'mm'" in str(e.value)
     assert "wheel[1].Fz in 'kN'" in str(e.value) and "v0 in 'km/h'" in str(e.value)
     assert not (tmp_path / "mm.ssp").exists()
+
+
+@pytest.mark.needs_tunnel
+def test_a_vehicle_in_mm_kn_and_kmh_on_the_tunnel(tmp_path, tunnel_fmu, sprung_vehicle_fmu, mm_vehicle_fmu):
+    """The same through SftTunnel: the midspan heave and the carbody acceleration of the
+    mm/kN/km/h copy are the SI copy's to round-off."""
+    mm = run.execute(_plan(tmp_path, _tunnel_case(mm_vehicle_fmu, parameters=_MM_PARAMETERS), "mm.toml"))
+    si = run.execute(_plan(tmp_path, _tunnel_case(sprung_vehicle_fmu), "si.toml"))
+    assert mm.error is None and si.error is None
+    for channel in (lambda o: o.recording.tunnel_channel("monitor[2].w_z"),
+                    lambda o: o.recording.vehicle_channel(0, "body.az")):
+        a, b = channel(si), channel(mm)
+        a, b = a - a[0], b - b[0]
+        assert np.max(np.abs(a)) > 0.0
+        assert np.max(np.abs(b - a)) <= 1e-12 * np.max(np.abs(a))
