@@ -333,8 +333,9 @@ def _literal_child(node, tag: str):
 def test_the_system_carries_the_annotation_omsimulator_reads(case_ssp):
     """OMSimulator takes a system's type only from its own vendor annotation; without it
     the package is refused. The lookups are those of OMSimulator's SSD reader
-    (src/OMSimulatorLib/Model.cpp getSystemType/getSystemTypeHelper, System.cpp and
-    SystemWC.cpp importFromSSD_SimulationInformation/setSolverMethod): by literal tag
+    (github.com/OpenModelica/OMSimulator at 2940ef11c231: src/OMSimulatorLib/Model.cpp
+    getSystemType/getSystemTypeHelper, System.cpp and SystemWC.cpp
+    importFromSSD_SimulationInformation/setSolverMethod, ssd/Tags.cpp): by literal tag
     names, the first ssc:Annotation of the system, its type "org.openmodelica", and a
     FixedStepMaster whose description is a master it knows."""
     from xml.dom import minidom
