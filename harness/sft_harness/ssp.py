@@ -21,10 +21,12 @@ master, from the one declaration of the port contract in :mod:`sft_harness.ports
 wheel k of car i to contact j of the tunnel, the vehicle-driven signals (x, vx, Fz,
 Fy) one way and the tunnel-driven ones (z, vz, y, vy) the other.
 
-The communication step is declared twice: as the OSP annotation on the
-DefaultExperiment (``osp:FixedStepAlgorithm baseStepSize``, which libcosim reads) and
-in the system's description; SSP 1.0 has no element for it, nor for the coupling
-scheme (Jacobi or Gauss-Seidel), which is the master's choice.
+The communication step is declared three times: as the OSP annotation on the
+DefaultExperiment (``osp:FixedStepAlgorithm baseStepSize``, which libcosim reads), as
+OMSimulator's annotation on the system (``oms:FixedStepMaster stepSize``, see
+:func:`_openmodelica_annotation`) and in the system's description; SSP 1.0 has no
+element for it, nor for the coupling scheme (Jacobi or Gauss-Seidel), which is the
+master's choice. Each engine ignores the other's vendor annotation.
 
 Two choices for the engines that read SSP 1.0 (libcosim 0.0.6, ecos 0.7, fmpy 0.3):
 
@@ -63,9 +65,15 @@ SSC = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 SSV = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 OSP_SSP = "http://opensimulationplatform.com/SSP/OSPAnnotations"
 OSP_MD = "https://open-simulation-platform.com/OspModelDescription/1.0.0"
-# libcosim and ecos match the prefixed tag names literally: the prefixes are part of
-# what they read.
-_PREFIXES = {"ssd": SSD, "ssc": SSC, "ssv": SSV, "osp": OSP_SSP}
+#: The namespace OMSimulator declares for its own annotations (its SSD writer).
+OMS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+#: The annotation type OMSimulator reads its system settings from.
+OMS_ANNOTATION_TYPE = "org.openmodelica"
+#: OMSimulator's name for its fixed-step co-simulation master.
+OMS_FIXED_STEP_MASTER = "oms-ma"
+# libcosim, ecos and OMSimulator match the prefixed tag names literally: the prefixes
+# are part of what they read.
+_PREFIXES = {"ssd": SSD, "ssc": SSC, "ssv": SSV, "osp": OSP_SSP, "oms": OMS}
 
 _EPOCH = (2020, 1, 1, 0, 0, 0)
 _BASE = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
@@ -169,6 +177,16 @@ def _real_outputs(md, names: Iterable[str]) -> list[Connector]:
     return out
 
 
+def _scaled_units_refusal(vehicle: str, chk: ports.PortCheck) -> str:
+    """Why a vehicle in scaled SI units (converted by the harness' master) cannot go
+    into a package: the connections would rest on each engine applying SSP's unit
+    conversion between connectors, which not all do (fmpy's SSP simulator does not)."""
+    listed = ", ".join(f"{n} in '{s.unit}'" for n, s in chk.scales.items())
+    return (f"[vehicles.{vehicle}] declares scaled units ({listed}): the harness converts them, but in an"
+            " SSP package the conversion would be left to each engine, and not every engine applies it;"
+            " export a vehicle that declares SI units")
+
+
 def system_of(source: str | Path | Config) -> System:
     """The system a run of `source` (file, preset name or Config) couples."""
     from . import config as cfgmod
@@ -195,6 +213,8 @@ def system_of(source: str | Path | Config) -> System:
     taken = {"tunnel"}
     for cp in p.cars:
         md, chk = p.vehicle_mds[cp.vehicle], p.vehicle_checks[cp.vehicle]
+        if chk.scales:
+            raise SspError(_scaled_units_refusal(cp.vehicle, chk))
         vvars = _variables(md)
         name = component_name(cp.label)
         if name in taken:
@@ -302,6 +322,7 @@ def ssd_xml(system: System) -> bytes:
     for k in system.connections:
         ET.SubElement(cons, _q(SSD, "Connection"), startElement=k.start_element, startConnector=k.start_connector,
                       endElement=k.end_element, endConnector=k.end_connector)
+    _openmodelica_annotation(sysel, system.step)
     units = {k.unit for c in system.components for k in c.connectors if k.unit}
     ue = ET.SubElement(root, _q(SSD, "Units"))
     for u in _units_of(system.components, units):
@@ -312,6 +333,26 @@ def ssd_xml(system: System) -> bytes:
     ET.SubElement(ET.SubElement(an, _q(OSP_SSP, "Algorithm")), _q(OSP_SSP, "FixedStepAlgorithm"),
                   baseStepSize=_num(system.step))
     return _document(root)
+
+
+def _openmodelica_annotation(sysel, step: float) -> None:
+    """The system's type for OMSimulator: a weakly coupled (co-simulation) system with
+    its fixed-step master at the communication step.
+
+    SSP 1.0 has no element for a system's master, so OMSimulator takes it only from its
+    own vendor annotation and refuses a system without it. Its SSD reader
+    (OMSimulatorLib/Model.cpp, ``getSystemType``; System.cpp and SystemWC.cpp,
+    ``importFromSSD_SimulationInformation``) looks, by the literal prefixed names, for
+    ``ssd:Annotations/ssc:Annotation[@type="org.openmodelica"]/oms:Annotations/
+    oms:SimulationInformation/oms:FixedStepMaster``, whose non-empty ``description``
+    names the master (``oms-ma``) and ``stepSize`` the step; it reads
+    ``relativeTolerance`` too, which a fixed-step master does not use (OMSimulator
+    writes its default, 1e-4). SSP allows vendor annotations at the end of a system;
+    the other engines skip annotations of types they do not know."""
+    an = ET.SubElement(ET.SubElement(sysel, _q(SSD, "Annotations")), _q(SSC, "Annotation"), type=OMS_ANNOTATION_TYPE)
+    info = ET.SubElement(ET.SubElement(an, _q(OMS, "Annotations")), _q(OMS, "SimulationInformation"))
+    ET.SubElement(info, _q(OMS, "FixedStepMaster"), description=OMS_FIXED_STEP_MASTER, stepSize=_num(step),
+                  relativeTolerance="0.0001")
 
 
 def _document(root) -> bytes:
