@@ -3,9 +3,14 @@
 //! causality, variability, initial and start values all come from it.
 //!
 //! Also enforces the rules of the port contract that can be checked here:
-//! every Real has a unit, names and value references are unique, and the
-//! GUID is derived from the interface, so an interface change cannot keep
-//! an old GUID (see [`interface_guid`]).
+//! every Real has a unit, names and value references are unique, declared
+//! ranges hold their start values, and the GUID is derived from the
+//! interface, so an interface change cannot keep an old GUID (see
+//! [`interface_guid`]).
+//!
+//! The `min`, `max` and `nominal` attributes of Real and Integer variables
+//! go into the table as each variable's `range`, so the models validate
+//! their parameters against the very ranges every FMI tool reads.
 
 pub mod xml;
 
@@ -25,6 +30,9 @@ pub struct Variable {
     pub start: Option<String>,
     pub unit: String,
     pub slot: usize,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub nominal: Option<f64>,
 }
 
 #[derive(Debug)]
@@ -70,6 +78,7 @@ pub fn read(text: &str) -> Result<Description, String> {
         };
         let slot = slots.entry(ty).or_insert(0);
         let name = required(sv, "name")?.to_string();
+        let (min, max, nominal) = range_attributes(type_el, ty, &name)?;
         let unit = type_el.attr("unit").unwrap_or("").to_string();
         if ty == "Real" && unit.is_empty() {
             return Err(format!(
@@ -89,6 +98,9 @@ pub fn read(text: &str) -> Result<Description, String> {
             start: type_el.attr("start").map(String::from),
             unit,
             slot: *slot,
+            min,
+            max,
+            nominal,
         });
         *slot += 1;
     }
@@ -100,7 +112,59 @@ pub fn read(text: &str) -> Result<Description, String> {
         variables,
     };
     check_unique(&d)?;
+    for v in &d.variables {
+        check_start_in_range(v)?;
+    }
     Ok(d)
+}
+
+type RangeAttributes = (Option<f64>, Option<f64>, Option<f64>);
+
+/// `min`, `max` and `nominal` of a type element: numbers, whole numbers for
+/// an Integer or Enumeration, `min <= max`, and a finite `nominal > 0`.
+fn range_attributes(e: &Element, ty: &str, name: &str) -> Result<RangeAttributes, String> {
+    let number = |key: &str| -> Result<Option<f64>, String> {
+        let Some(text) = e.attr(key) else { return Ok(None) };
+        if ty != "Real" && ty != "Integer" {
+            return Err(format!("line {}: '{name}' is a {ty}, which has no '{key}'", e.line));
+        }
+        let x: f64 = match ty {
+            "Integer" => text.parse::<i32>().map(f64::from).map_err(|_| ()),
+            _ => text.parse::<f64>().map_err(|_| ()),
+        }
+        .map_err(|_| format!("line {}: {key} of '{name}' is not a{} number: {text}", e.line, if ty == "Real" { "" } else { " whole" }))?;
+        if !x.is_finite() {
+            return Err(format!("line {}: {key} of '{name}' is not finite: {text}", e.line));
+        }
+        Ok(Some(x))
+    };
+    let (min, max, nominal) = (number("min")?, number("max")?, number("nominal")?);
+    if let (Some(lo), Some(hi)) = (min, max) {
+        if lo > hi {
+            return Err(format!("line {}: '{name}' has min {lo} > max {hi}", e.line));
+        }
+    }
+    if nominal.is_some_and(|x| x <= 0.0) {
+        return Err(format!("line {}: nominal of '{name}' must be > 0", e.line));
+    }
+    Ok((min, max, nominal))
+}
+
+/// A start value outside its own range would be refused by the model and
+/// by every tool that validates the modelDescription.
+fn check_start_in_range(v: &Variable) -> Result<(), String> {
+    let Some(start) = v.start.as_deref().and_then(|s| s.parse::<f64>().ok()) else { return Ok(()) };
+    let below = v.min.is_some_and(|lo| start < lo);
+    let above = v.max.is_some_and(|hi| start > hi);
+    if below || above {
+        return Err(format!(
+            "start {start} of '{}' is outside its range [{}, {}]",
+            v.name,
+            v.min.map_or("-inf".into(), |x| x.to_string()),
+            v.max.map_or("inf".into(), |x| x.to_string())
+        ));
+    }
+    Ok(())
 }
 
 fn check_unique(d: &Description) -> Result<(), String> {
@@ -128,9 +192,8 @@ fn fnv1a64(seed: u64, bytes: &[u8]) -> u64 {
 
 /// The GUID an interface must carry: a hash of every variable's name, value
 /// reference, type, causality, variability and unit, plus the model
-/// identifier and `release`, the interface release number written in the
-/// guid itself as its last field, so a deliberate bump is possible without
-/// an interface change.
+/// identifier. Start values, descriptions and ranges are not hashed: they
+/// say what a variable defaults to and accepts, not how FMUs connect.
 pub fn interface_guid(d: &Description) -> String {
     let mut text = d.model_identifier.clone();
     for v in &d.variables {
@@ -205,6 +268,21 @@ fn start_literal(v: &Variable) -> Result<String, String> {
     })
 }
 
+fn range_literal(v: &Variable) -> String {
+    if v.min.is_none() && v.max.is_none() && v.nominal.is_none() {
+        return "::sft_fmi2::range::Range::NONE".into();
+    }
+    // `{:?}` writes the shortest text that reads back as the same double,
+    // so a bound such as 5e-324 survives exactly.
+    let opt = |x: Option<f64>| x.map_or("None".into(), |x| format!("Some({x:?})"));
+    format!(
+        "::sft_fmi2::range::Range {{ min: {}, max: {}, nominal: {} }}",
+        opt(v.min),
+        opt(v.max),
+        opt(v.nominal)
+    )
+}
+
 fn enum_variant(kind: &str, value: &str) -> Result<&'static str, String> {
     Ok(match (kind, value) {
         ("causality", "parameter") => "Causality::Parameter",
@@ -249,7 +327,7 @@ pub fn generate(d: &Description) -> Result<String, String> {
         };
         let _ = writeln!(
             out,
-            "        VarSpec {{ name: {:?}, vr: {}, ty: VarType::{}, slot: {}, causality: {}, variability: {}, initial: {}, start: {}, unit: {:?} }},",
+            "        VarSpec {{ name: {:?}, vr: {}, ty: VarType::{}, slot: {}, causality: {}, variability: {}, initial: {}, start: {}, unit: {:?}, range: {} }},",
             v.name,
             v.vr,
             v.ty,
@@ -258,7 +336,8 @@ pub fn generate(d: &Description) -> Result<String, String> {
             enum_variant("variability", &v.variability)?,
             initial,
             start_literal(v)?,
-            v.unit
+            v.unit,
+            range_literal(v)
         );
     }
     let _ = writeln!(out, "    ],");
@@ -282,12 +361,10 @@ fn constants(d: &Description) -> Result<String, String> {
             (c, Some(k)) => arrays.entry(c).or_default().push((k, v)),
         }
     }
-    let mut out = String::from("#[allow(dead_code)]\npub mod vars {\n    use ::sft_fmi2::variables::*;\n");
     for (c, v) in &scalars {
         if arrays.contains_key(c) {
             return Err(format!("'{}' clashes with an array of the same name", v.name));
         }
-        let _ = writeln!(out, "    /// `{}`\n    pub const {c}: {} = {}({});", v.name, handle_type(v.ty), handle_type(v.ty), v.slot);
     }
     for (c, items) in &mut arrays {
         items.sort_by_key(|(k, _)| *k);
@@ -299,6 +376,12 @@ fn constants(d: &Description) -> Result<String, String> {
                 return Err(format!("array '{c}' mixes types (at '{}')", v.name));
             }
         }
+    }
+    let mut out = String::from("#[allow(dead_code)]\npub mod vars {\n    use ::sft_fmi2::variables::*;\n");
+    for (c, v) in &scalars {
+        let _ = writeln!(out, "    /// `{}`\n    pub const {c}: {} = {}({});", v.name, handle_type(v.ty), handle_type(v.ty), v.slot);
+    }
+    for (c, items) in &arrays {
         let h = handle_type(items[0].1.ty);
         let elems: Vec<String> = items.iter().map(|(_, v)| format!("{h}({})", v.slot)).collect();
         let _ = writeln!(
@@ -308,6 +391,15 @@ fn constants(d: &Description) -> Result<String, String> {
             items.len(),
             elems.join(", ")
         );
+    }
+    // The same constants as names, for messages that name a variable.
+    out.push_str("}\n#[allow(dead_code)]\npub mod names {\n");
+    for (c, v) in &scalars {
+        let _ = writeln!(out, "    pub const {c}: &str = {:?};", v.name);
+    }
+    for (c, items) in &arrays {
+        let elems: Vec<String> = items.iter().map(|(_, v)| format!("{:?}", v.name)).collect();
+        let _ = writeln!(out, "    pub const {c}: [&str; {}] = [{}];", items.len(), elems.join(", "));
     }
     out.push_str("}\n");
     Ok(out)
@@ -365,6 +457,46 @@ mod tests {
         let b = interface_guid(&read(&XML.replace("unit=\"N\"/></ScalarVariable>\n    <ScalarVariable name=\"wheel[1]", "unit=\"kN\"/></ScalarVariable>\n    <ScalarVariable name=\"wheel[1]")).unwrap());
         assert_ne!(a, b);
         assert_eq!(a.len(), 38);
+    }
+
+    #[test]
+    fn ranges_reach_the_table_exactly() {
+        let xml = XML
+            .replace("<Real start=\"100\" unit=\"m/s\"/>", "<Real start=\"100\" unit=\"m/s\" min=\"5e-324\" max=\"400\" nominal=\"50\"/>")
+            .replace("declaredType=\"E\" start=\"4\"", "declaredType=\"E\" start=\"4\" min=\"1\" max=\"4\"");
+        let code = generate(&read(&xml).unwrap()).unwrap();
+        assert!(code.contains("Range { min: Some(5e-324), max: Some(400.0), nominal: Some(50.0) }"), "{code}");
+        assert!(code.contains("Range { min: Some(1.0), max: Some(4.0), nominal: None }"), "{code}");
+        assert!(code.contains("unit: \"N\", range: ::sft_fmi2::range::Range::NONE"), "{code}");
+        assert_eq!("5e-324".parse::<f64>().unwrap(), f64::from_bits(1));
+    }
+
+    #[test]
+    fn names_mirror_the_handles() {
+        let code = generate(&read(XML).unwrap()).unwrap();
+        assert!(code.contains("pub const SPEED: &str = \"speed\";"), "{code}");
+        assert!(code.contains("pub const WHEEL_FZ: [&str; 2] = [\"wheel[1].Fz\", \"wheel[2].Fz\"];"), "{code}");
+    }
+
+    #[test]
+    fn refuses_bad_ranges() {
+        let with = |attrs: &str| read(&XML.replace("<Real start=\"100\" unit=\"m/s\"/>", &format!("<Real start=\"100\" unit=\"m/s\" {attrs}/>")));
+        assert!(with("min=\"200\"").unwrap_err().contains("start 100 of 'speed' is outside its range [200, inf]"));
+        assert!(with("max=\"50\"").unwrap_err().contains("outside its range [-inf, 50]"));
+        assert!(with("min=\"2\" max=\"1\"").unwrap_err().contains("min 2 > max 1"));
+        assert!(with("min=\"abc\"").unwrap_err().contains("min of 'speed' is not a number"));
+        assert!(with("max=\"inf\"").unwrap_err().contains("not finite"));
+        assert!(with("nominal=\"0\"").unwrap_err().contains("nominal of 'speed' must be > 0"));
+        let int = XML.replace("declaredType=\"E\" start=\"4\"", "declaredType=\"E\" start=\"4\" max=\"4.5\"");
+        assert!(read(&int).unwrap_err().contains("max of 'model' is not a whole number"));
+        let boolean = XML.replace("<Real unit=\"N\"/></ScalarVariable>\n    <ScalarVariable name=\"wheel[1]", "<Real unit=\"N\"/></ScalarVariable>\n    <ScalarVariable name=\"flag\" valueReference=\"9\"><Boolean min=\"0\"/></ScalarVariable>\n    <ScalarVariable name=\"wheel[1]");
+        assert!(read(&boolean).unwrap_err().contains("'flag' is a Boolean, which has no 'min'"));
+    }
+
+    #[test]
+    fn ranges_do_not_change_the_guid() {
+        let ranged = XML.replace("<Real start=\"100\" unit=\"m/s\"/>", "<Real start=\"100\" unit=\"m/s\" min=\"0\" max=\"400\"/>");
+        assert_eq!(interface_guid(&read(XML).unwrap()), interface_guid(&read(&ranged).unwrap()));
     }
 
     #[test]

@@ -18,6 +18,7 @@ pub mod fmu_state;
 pub mod instance;
 pub mod logger;
 pub mod model;
+pub mod range;
 pub mod state;
 pub mod variables;
 

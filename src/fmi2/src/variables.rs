@@ -4,6 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::range::Range;
 use crate::state::State;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -73,6 +74,8 @@ pub struct VarSpec {
     pub initial: Option<Initial>,
     pub start: Start,
     pub unit: &'static str,
+    /// `min`, `max`, `nominal` of a Real or Integer ([`Range::NONE`] otherwise).
+    pub range: Range,
 }
 
 impl VarSpec {

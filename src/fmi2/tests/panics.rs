@@ -17,8 +17,8 @@ static TABLE: ModelTable = ModelTable {
     guid: "{panicky}",
     log_categories: &["logStatusError", "logStatusWarning", "logEvents", "logCalls"],
     variables: &[
-        VarSpec { name: "panic_at", vr: 0, ty: VarType::Real, slot: 0, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), start: Start::Real(1.0), unit: "s" },
-        VarSpec { name: "y", vr: 1, ty: VarType::Real, slot: 1, causality: Causality::Output, variability: Variability::Continuous, initial: None, start: Start::None, unit: "1" },
+        VarSpec { name: "panic_at", vr: 0, ty: VarType::Real, slot: 0, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), start: Start::Real(1.0), unit: "s", range: sft_fmi2::range::Range::NONE },
+        VarSpec { name: "y", vr: 1, ty: VarType::Real, slot: 1, causality: Causality::Output, variability: Variability::Continuous, initial: None, start: Start::None, unit: "1", range: sft_fmi2::range::Range::NONE },
     ],
     vr_index: &[0, 1],
     n_real: 2,

@@ -88,3 +88,52 @@ fn every_parameter_is_read_by_the_model() {
         }
     }
 }
+
+/// A value outside a declared bound, far enough (1 or half the bound) that the
+/// layer's magnitude check, which runs first, lets it through to `validate`.
+fn outside(b: f64, lower: bool) -> f64 {
+    let step = b.abs().max(1.0) * 0.5;
+    if lower {
+        b - step
+    } else {
+        b + step
+    }
+}
+
+/// The car refuses, at fmi2ExitInitializationMode, every parameter set outside the
+/// range its modelDescription declares, naming the variable and the value.
+#[test]
+fn declared_ranges_are_enforced() {
+    let table = TrainCar::table();
+    let mut bounds = 0;
+    for v in table.variables.iter().filter(|v| v.causality == Causality::Parameter) {
+        for (bound, lower) in [(v.range.min, true), (v.range.max, false)] {
+            let Some(b) = bound else { continue };
+            bounds += 1;
+            let mut inst = enabled_for(v.name);
+            let x = outside(b, lower);
+            match v.ty {
+                VarType::Integer => inst.set_values(&[v.vr], &[x.round() as i32]).unwrap(),
+                _ => inst.set_values(&[v.vr], &[x]).unwrap(),
+            };
+            inst.enter_initialization_mode().unwrap();
+            let e = inst.exit_initialization_mode().unwrap_err().message;
+            let shown = sft_fmi2::range::short(if v.ty == VarType::Integer { x.round() } else { x });
+            // the irregularity is checked by sft_track's own words when it is read
+            let named = e.contains(&format!("'{}'", v.name)) || e.contains(&v.name.replace('.', " "));
+            assert!(named && e.contains(&shown), "{} = {shown}: {e}", v.name);
+        }
+    }
+    // 20 parameters carry a min, n_wheels a max too.
+    assert_eq!(bounds, 21);
+}
+
+#[test]
+fn refusals_name_the_range() {
+    let mut inst = instance();
+    let vr = TrainCar::table().by_name("car.m_c").unwrap().vr;
+    inst.set_values(&[vr], &[-3.4e4]).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    let e = inst.exit_initialization_mode().unwrap_err().message;
+    assert_eq!(e, "variable 'car.m_c' = -34000 kg is out of range: it must be > 0");
+}

@@ -6,11 +6,19 @@
 //! name. Integer enumerations are plain `i32` with the named constants below, booleans
 //! are `bool`, lists and the cable layout are strings.
 //!
+//! The range of each numeric parameter is declared once, as `min`/`max` in
+//! `modelDescription/SftTunnel.xml`; [`TunnelParams::validate`] checks it from the
+//! generated table, so every FMI tool sees the ranges this crate enforces.
+//!
 //! `TunnelParams::default()` is the thesis preset (Tables 5.1-5.4, 5.8; 1 km, 10 modes
 //! per field) in still water, i.e. load case 0. [`TunnelParams::load_case`] gives the
 //! eight environmental load cases of Table 6.1.
 
 use serde::{Deserialize, Serialize};
+use sft_fmi2::range::short;
+use sft_fmi2::variables::{Causality, VarSpec, VarType};
+
+use crate::fmu::md::{self, names};
 
 /// `tunnel.support_model`: discrete cable stations (BOES, eq. 4.10).
 pub const SUPPORT_DISCRETE: i32 = 0;
@@ -62,10 +70,6 @@ pub const LINALG_AUTO: i32 = 0;
 pub const LINALG_DENSE: i32 = 1;
 /// `solver.linear_algebra`: always the matrix-free path (DSTs, preconditioned CG).
 pub const LINALG_FAST: i32 = 2;
-
-/// Shortest internal step accepted, s: below it a second of simulation
-/// would take more than ten million substeps.
-pub const MIN_SUBSTEP: f64 = 1e-7;
 
 /// A parameter that was refused: `name` is the FMU's dotted variable name.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -419,74 +423,45 @@ impl TunnelParams {
             + 2.0 * (self.section_concrete_thickness + self.section_steel_thickness)
     }
 
-    /// Checks every parameter, naming the first one that is refused. Checks that need
-    /// the parsed cable layout or the monitor list (positions inside the tunnel, ...) are
+    /// Checks every parameter, naming the first one that is refused: first each
+    /// against the range its modelDescription declares ([`Self::check_declared_ranges`]),
+    /// then the choices and the relations between parameters. Checks that need the
+    /// parsed cable layout or the monitor list (positions inside the tunnel, ...) are
     /// done by [`crate::Tunnel::new`], which calls this first.
     pub fn validate(&self) -> Result<(), ParamError> {
-        fn pos(name: &str, v: f64) -> Result<(), ParamError> {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(ParamError::new(
-                    name,
-                    format!("= {v} must be a finite number > 0"),
-                ))
-            }
-        }
-        fn nonneg(name: &str, v: f64) -> Result<(), ParamError> {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                Err(ParamError::new(
-                    name,
-                    format!("= {v} must be a finite number >= 0"),
-                ))
-            }
-        }
-        fn finite(name: &str, v: f64) -> Result<(), ParamError> {
-            if v.is_finite() {
-                Ok(())
-            } else {
-                Err(ParamError::new(name, format!("= {v} must be finite")))
-            }
-        }
-        fn choice(name: &str, v: i32, allowed: &[(i32, &str)]) -> Result<(), ParamError> {
-            if allowed.iter().any(|(a, _)| *a == v) {
-                Ok(())
-            } else {
-                let list: Vec<String> = allowed.iter().map(|(a, s)| format!("{a} ({s})")).collect();
-                Err(ParamError::new(
-                    name,
-                    format!("= {v} is not one of {}", list.join(", ")),
-                ))
-            }
-        }
-        fn modes(name: &str, v: i32) -> Result<(), ParamError> {
-            if (1..=MAX_MODES).contains(&v) {
-                Ok(())
-            } else {
-                Err(ParamError::new(
-                    name,
-                    format!("= {v} must be between 1 and {MAX_MODES}"),
-                ))
-            }
-        }
+        self.check_declared_ranges()?;
+        self.validate_structure()?;
+        self.validate_environment()?;
+        self.validate_waves()?;
+        self.validate_cables()?;
+        self.validate_rail_and_outputs()?;
+        self.validate_solver()
+    }
 
-        pos("tunnel.length", self.tunnel_length)?;
-        modes("tunnel.n_modes_y", self.tunnel_n_modes_y)?;
-        modes("tunnel.n_modes_z", self.tunnel_n_modes_z)?;
-        modes("tunnel.n_modes_phi", self.tunnel_n_modes_phi)?;
-        pos("tunnel.axis_depth", self.tunnel_axis_depth)?;
-        if !(self.tunnel_damping_ratio.is_finite()
-            && (0.0..1.0).contains(&self.tunnel_damping_ratio))
-        {
-            return Err(ParamError::new(
-                "tunnel.damping_ratio",
-                format!("= {} must be in [0, 1)", self.tunnel_damping_ratio),
-            ));
+    /// Every Real and Integer parameter of the modelDescription against its declared
+    /// range (`min`/`max`, both inclusive; Reals also finite), whatever the other
+    /// parameters select, so a host that reads the ranges and this check agree.
+    /// Values are found by the variable's field name, as the FMU glue maps them.
+    pub fn check_declared_ranges(&self) -> Result<(), ParamError> {
+        let values = serde_json::to_value(self).map_err(|e| ParamError::new("parameters", e.to_string()))?;
+        let numeric = |v: &&VarSpec| {
+            v.causality == Causality::Parameter && matches!(v.ty, VarType::Real | VarType::Integer)
+        };
+        for v in md::TABLE.variables.iter().filter(numeric) {
+            let Some(field) = crate::fmu::field_name(v.name) else { continue };
+            let value = values
+                .get(&field)
+                .ok_or_else(|| ParamError::new(v.name, "has no field in the tunnel model"))?;
+            // serde_json writes a non-finite f64 as null
+            v.check_range(value.as_f64().unwrap_or(f64::NAN))
+                .map_err(|reason| ParamError::new(v.name, reason))?;
         }
+        Ok(())
+    }
+
+    fn validate_structure(&self) -> Result<(), ParamError> {
         choice(
-            "tunnel.support_model",
+            names::TUNNEL_SUPPORT_MODEL,
             self.tunnel_support_model,
             &[
                 (SUPPORT_DISCRETE, "discrete stations, BOES"),
@@ -494,101 +469,59 @@ impl TunnelParams {
             ],
         )?;
         choice(
-            "tunnel.start_mode",
+            names::TUNNEL_START_MODE,
             self.tunnel_start_mode,
             &[
                 (START_STATIC, "static equilibrium"),
                 (START_STEP_LOAD, "step load"),
             ],
         )?;
-
-        pos("section.inner_diameter", self.section_inner_diameter)?;
-        nonneg(
-            "section.concrete_thickness",
-            self.section_concrete_thickness,
-        )?;
-        nonneg("section.steel_thickness", self.section_steel_thickness)?;
         if self.section_concrete_thickness + self.section_steel_thickness <= 0.0 {
             return Err(ParamError::new(
-                "section.concrete_thickness",
+                names::SECTION_CONCRETE_THICKNESS,
                 "the concrete and steel thicknesses are both zero: the tube has no wall",
             ));
         }
-        nonneg(
-            "section.concrete_youngs_modulus",
-            self.section_concrete_youngs_modulus,
-        )?;
-        nonneg(
-            "section.concrete_shear_modulus",
-            self.section_concrete_shear_modulus,
-        )?;
-        nonneg("section.concrete_density", self.section_concrete_density)?;
-        nonneg(
-            "section.steel_youngs_modulus",
-            self.section_steel_youngs_modulus,
-        )?;
-        nonneg(
-            "section.steel_shear_modulus",
-            self.section_steel_shear_modulus,
-        )?;
-        nonneg("section.steel_density", self.section_steel_density)?;
-        nonneg("section.extra_mass", self.section_extra_mass)?;
-        finite("section.bending_stiffness", self.section_bending_stiffness)?;
-        finite(
-            "section.torsional_stiffness",
-            self.section_torsional_stiffness,
-        )?;
-        finite("section.mass", self.section_mass)?;
-        finite("section.torsional_inertia", self.section_torsional_inertia)?;
         choice(
-            "section.torsional_inertia_model",
+            names::SECTION_TORSIONAL_INERTIA_MODEL,
             self.section_torsional_inertia_model,
             &[
                 (TORSIONAL_INERTIA_POLAR, "polar"),
                 (TORSIONAL_INERTIA_THESIS, "thesis"),
             ],
-        )?;
+        )
+    }
 
-        nonneg("env.gravity", self.env_gravity)?;
-        nonneg("water.density", self.water_density)?;
-        pos("water.depth", self.water_depth)?;
+    /// The tube must lie under water and above the seabed.
+    fn validate_environment(&self) -> Result<(), ParamError> {
         let r_e = 0.5 * self.outer_diameter();
         if self.tunnel_axis_depth - r_e < 0.0 {
             return Err(ParamError::new(
-                "tunnel.axis_depth",
+                names::TUNNEL_AXIS_DEPTH,
                 format!(
-                    "= {} m puts the tube top above the surface (outer radius {r_e} m)",
-                    self.tunnel_axis_depth
+                    "= {} m puts the tube top above the surface (outer radius {} m)",
+                    short(self.tunnel_axis_depth),
+                    short(r_e)
                 ),
             ));
         }
         if self.tunnel_axis_depth + r_e >= self.water_depth {
             return Err(ParamError::new(
-                "water.depth",
+                names::WATER_DEPTH,
                 format!(
-                    "= {} m: the tube bottom (axis depth {} m + radius {r_e} m) must be above the seabed",
-                    self.water_depth, self.tunnel_axis_depth
+                    "= {} m: the tube bottom (axis depth {} m + radius {} m) must be above the seabed",
+                    short(self.water_depth),
+                    short(self.tunnel_axis_depth),
+                    short(r_e)
                 ),
             ));
         }
+        Ok(())
+    }
 
-        nonneg(
-            "hydro.added_mass_coefficient",
-            self.hydro_added_mass_coefficient,
-        )?;
-        nonneg("hydro.drag_coefficient", self.hydro_drag_coefficient)?;
-        if !(1..=64).contains(&self.hydro_quadrature_points_per_mode) {
-            return Err(ParamError::new(
-                "hydro.quadrature_points_per_mode",
-                format!(
-                    "= {} must be between 1 and 64",
-                    self.hydro_quadrature_points_per_mode
-                ),
-            ));
-        }
-
+    fn validate_waves(&self) -> Result<(), ParamError> {
         choice(
-            "waves.type",
+            names::WAVES_TYPE,
             self.waves_type,
             &[
                 (WAVES_NONE, "none"),
@@ -597,66 +530,42 @@ impl TunnelParams {
                 (WAVES_JONSWAP, "JONSWAP"),
             ],
         )?;
-        if self.waves_type != WAVES_NONE {
-            nonneg("waves.height", self.waves_height)?;
-            pos("waves.period", self.waves_period)?;
-            finite("waves.direction_deg", self.waves_direction_deg)?;
-            finite("waves.phase_deg", self.waves_phase_deg)?;
-            nonneg("waves.ramp_duration", self.waves_ramp_duration)?;
-            if self.waves_type == WAVES_JONSWAP
-                && !(self.waves_gamma.is_finite() && self.waves_gamma >= 1.0)
-            {
+        if self.waves_type >= WAVES_PIERSON_MOSKOWITZ {
+            if self.waves_record_length < 4.0 * self.waves_period {
                 return Err(ParamError::new(
-                    "waves.gamma",
+                    names::WAVES_RECORD_LENGTH,
                     format!(
-                        "= {} must be >= 1 (1 gives Pierson-Moskowitz)",
-                        self.waves_gamma
+                        "= {} s must be at least 4 peak periods ({} s)",
+                        short(self.waves_record_length),
+                        short(4.0 * self.waves_period)
                     ),
                 ));
             }
-            if self.waves_type >= WAVES_PIERSON_MOSKOWITZ {
-                pos("waves.record_length", self.waves_record_length)?;
-                if self.waves_record_length < 4.0 * self.waves_period {
-                    return Err(ParamError::new(
-                        "waves.record_length",
-                        format!(
-                            "= {} s must be at least 4 peak periods ({} s)",
-                            self.waves_record_length,
-                            4.0 * self.waves_period
-                        ),
-                    ));
-                }
-                if !(self.waves_cutoff_factor.is_finite() && self.waves_cutoff_factor > 1.0) {
-                    return Err(ParamError::new(
-                        "waves.cutoff_factor",
-                        format!("= {} must be > 1", self.waves_cutoff_factor),
-                    ));
-                }
-                let n = self.waves_record_length / self.waves_period * self.waves_cutoff_factor;
-                if n > 1.0e6 {
-                    return Err(ParamError::new(
-                        "waves.record_length",
-                        format!(
-                            "= {} s gives {n:.0} wave components (limit 1e6)",
-                            self.waves_record_length
-                        ),
-                    ));
-                }
+            let n = self.waves_record_length / self.waves_period * self.waves_cutoff_factor;
+            if n > 1.0e6 {
+                return Err(ParamError::new(
+                    names::WAVES_RECORD_LENGTH,
+                    format!(
+                        "= {} s gives {} wave components (limit 1e6)",
+                        short(self.waves_record_length),
+                        short(n.round())
+                    ),
+                ));
             }
         }
-
-        finite("current.speed", self.current_speed)?;
         choice(
-            "current.profile",
+            names::CURRENT_PROFILE,
             self.current_profile,
             &[
                 (CURRENT_UNIFORM, "uniform"),
                 (CURRENT_LINEAR, "linear, eq. 2.5"),
             ],
-        )?;
+        )
+    }
 
+    fn validate_cables(&self) -> Result<(), ParamError> {
         choice(
-            "cables.layout",
+            names::CABLES_LAYOUT,
             self.cables_layout,
             &[
                 (CABLES_NONE, "none"),
@@ -665,72 +574,44 @@ impl TunnelParams {
             ],
         )?;
         if self.cables_layout == CABLES_PATTERN {
-            pos("cables.spacing", self.cables_spacing)?;
-            if !(self.cables_inclination_deg.is_finite()
-                && self.cables_inclination_deg.abs() < 89.0)
-            {
+            if self.cables_n_inclined % 2 != 0 {
                 return Err(ParamError::new(
-                    "cables.inclination_deg",
+                    names::CABLES_N_INCLINED,
                     format!(
-                        "= {} must be within (-89, 89) degrees",
-                        self.cables_inclination_deg
-                    ),
-                ));
-            }
-            if self.cables_n_vertical < 0 || self.cables_n_vertical > 1000 {
-                return Err(ParamError::new(
-                    "cables.n_vertical",
-                    format!("= {} must be 0..1000", self.cables_n_vertical),
-                ));
-            }
-            if self.cables_n_inclined < 0
-                || self.cables_n_inclined > 1000
-                || self.cables_n_inclined % 2 != 0
-            {
-                return Err(ParamError::new(
-                    "cables.n_inclined",
-                    format!(
-                        "= {} must be an even number 0..1000 (half on each side)",
+                        "= {} must be an even number (half on each side)",
                         self.cables_n_inclined
                     ),
                 ));
             }
-            pos("cables.diameter", self.cables_diameter)?;
-            pos("cables.youngs_modulus", self.cables_youngs_modulus)?;
-            finite("cables.pretension", self.cables_pretension)?;
-            choice(
-                "cables.first_group",
-                self.cables_first_group,
-                &[(0, "inclined first"), (1, "vertical first")],
-            )?;
             if self.cables_spacing >= self.tunnel_length {
                 return Err(ParamError::new(
-                    "cables.spacing",
+                    names::CABLES_SPACING,
                     format!(
                         "= {} m leaves no station inside the tunnel (length {} m)",
-                        self.cables_spacing, self.tunnel_length
+                        short(self.cables_spacing),
+                        short(self.tunnel_length)
                     ),
                 ));
             }
             if self.tunnel_length / self.cables_spacing > 2.0e5 {
                 return Err(ParamError::new(
-                    "cables.spacing",
+                    names::CABLES_SPACING,
                     "gives more than 200000 stations",
                 ));
             }
         }
         if self.cables_layout == CABLES_JSON && self.cables_layout_json.trim().is_empty() {
             return Err(ParamError::new(
-                "cables.layout_json",
+                names::CABLES_LAYOUT_JSON,
                 "is empty but cables.layout = 2 (JSON) asks for it",
             ));
         }
+        Ok(())
+    }
 
-        finite("rail.eccentricity_1", self.rail_eccentricity_1)?;
-        finite("rail.eccentricity_2", self.rail_eccentricity_2)?;
-        finite("rail.height", self.rail_height)?;
+    fn validate_rail_and_outputs(&self) -> Result<(), ParamError> {
         choice(
-            "rail.datum",
+            names::RAIL_DATUM,
             self.rail_datum,
             &[
                 (DATUM_STATIC, "static equilibrium"),
@@ -742,8 +623,8 @@ impl TunnelParams {
             self.irregularity_amplitude,
             self.irregularity_wavelength,
         )
-        .map_err(|e| ParamError::new("irregularity.kind", e))?;
-
+        .map_err(|e| ParamError::new(names::IRREGULARITY_KIND, e))?;
+        // profile.n_points is fixed by the FMU (no variable), so its range is here.
         if !(2..=100_001).contains(&self.profile_n_points) {
             return Err(ParamError::new(
                 "profile.n_points",
@@ -751,35 +632,32 @@ impl TunnelParams {
             ));
         }
         crate::model::parse_monitors(&self.monitors_x, self.tunnel_length)?;
+        Ok(())
+    }
 
-        pos("solver.max_substep", self.solver_max_substep)?;
-        if self.solver_max_substep < MIN_SUBSTEP {
-            return Err(ParamError::new(
-                "solver.max_substep",
-                format!("= {:e} s is below the shortest internal step, {MIN_SUBSTEP:e} s", self.solver_max_substep),
-            ));
-        }
-        if !(0..=10).contains(&self.solver_drag_corrections) {
-            return Err(ParamError::new(
-                "solver.drag_corrections",
-                format!(
-                    "= {} must be between 0 and 10",
-                    self.solver_drag_corrections
-                ),
-            ));
-        }
+    fn validate_solver(&self) -> Result<(), ParamError> {
         choice(
-            "solver.linear_algebra",
+            names::SOLVER_LINEAR_ALGEBRA,
             self.solver_linear_algebra,
             &[
                 (LINALG_AUTO, "auto"),
                 (LINALG_DENSE, "dense"),
                 (LINALG_FAST, "fast (DST + CG)"),
             ],
-        )?;
-        Ok(())
+        )
     }
 }
 
-/// Upper bound on the modes per field.
-pub const MAX_MODES: i32 = 8192;
+/// An enumeration parameter: one of `allowed`, listed with their meanings when not.
+fn choice(name: &str, v: i32, allowed: &[(i32, &str)]) -> Result<(), ParamError> {
+    if allowed.iter().any(|(a, _)| *a == v) {
+        Ok(())
+    } else {
+        let list: Vec<String> = allowed.iter().map(|(a, s)| format!("{a} ({s})")).collect();
+        Err(ParamError::new(
+            name,
+            format!("= {v} is not one of {}", list.join(", ")),
+        ))
+    }
+}
+

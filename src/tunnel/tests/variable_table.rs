@@ -7,9 +7,10 @@ use std::collections::BTreeSet;
 
 use sft_fmi2::instance::Instance;
 use sft_fmi2::logger::Logger;
-use sft_fmi2::variables::VarType;
+use serde_json::json;
+use sft_fmi2::variables::{Causality, VarType};
 use sft_fmi2::Model;
-use sft_tunnel::fmu::{parameter_fields, start_parameters, TunnelFmu};
+use sft_tunnel::fmu::{field_name, parameter_fields, start_parameters, TunnelFmu};
 use sft_tunnel::TunnelParams;
 
 #[test]
@@ -77,4 +78,57 @@ fn a_cable_layout_file_in_the_resources_is_read() {
     assert!(missing.contains("cables.layout_json") && missing.contains("no_such_file.json"), "{missing}");
     let escape = heave(2, "@../Cargo.toml").unwrap_err();
     assert!(escape.contains("inside the FMU's resources"), "{escape}");
+}
+
+/// The double next to `b`, on the side outside the range (`lower`: below a min).
+fn just_outside(b: f64, lower: bool) -> f64 {
+    let bits = b.to_bits();
+    match (b == 0.0, lower == (b > 0.0)) {
+        (true, _) => if lower { -f64::from_bits(1) } else { f64::from_bits(1) },
+        (false, true) => f64::from_bits(bits - 1),
+        (false, false) => f64::from_bits(bits + 1),
+    }
+}
+
+/// Every range the modelDescription declares is the one `validate` enforces, to the
+/// last bit: the bound itself passes the range check, the next value outside is
+/// refused, naming the variable, its value and its range.
+#[test]
+fn declared_ranges_are_enforced_to_the_bound() {
+    let defaults = serde_json::to_value(TunnelParams::default()).unwrap();
+    let with = |field: &str, x: serde_json::Value| -> TunnelParams {
+        let mut v = defaults.clone();
+        v[field] = x;
+        serde_json::from_value(v).unwrap()
+    };
+    let mut bounds = 0;
+    for v in TunnelFmu::table().variables.iter().filter(|v| v.causality == Causality::Parameter) {
+        let Some(field) = field_name(v.name) else { continue };
+        for (bound, lower) in [(v.range.min, true), (v.range.max, false)] {
+            let Some(b) = bound else { continue };
+            bounds += 1;
+            let (at, outside) = match v.ty {
+                VarType::Integer => (json!(b as i32), json!(b as i32 + if lower { -1 } else { 1 })),
+                _ => (json!(b), json!(just_outside(b, lower))),
+            };
+            with(&field, at).check_declared_ranges().unwrap_or_else(|e| panic!("{} at its bound: {e}", v.name));
+            let e = with(&field, outside.clone()).validate().unwrap_err();
+            assert_eq!(e.name, v.name, "{e}");
+            assert!(e.reason.contains("is out of range: it must be"), "{e}");
+        }
+    }
+    // 39 model parameters carry a min, 10 of them a max too (contact[k].track is glue).
+    assert_eq!(bounds, 49);
+}
+
+#[test]
+fn refusals_show_short_numbers() {
+    let p = TunnelParams { tunnel_length: -1e300, ..TunnelParams::default() };
+    assert_eq!(p.validate().unwrap_err().to_string(), "parameter 'tunnel.length': = -1e300 m is out of range: it must be > 0");
+    let p = TunnelParams { tunnel_damping_ratio: 1.0, ..TunnelParams::default() };
+    assert_eq!(p.validate().unwrap_err().reason, "= 1 is out of range: it must be in [0, 1)");
+    let p = TunnelParams { cables_inclination_deg: -89.0, ..TunnelParams::default() };
+    assert_eq!(p.validate().unwrap_err().reason, "= -89 deg is out of range: it must be in (-89, 89)");
+    let p = TunnelParams { solver_max_substep: 5e-8, ..TunnelParams::default() };
+    assert_eq!(p.validate().unwrap_err().reason, "= 5e-8 s is out of range: it must be >= 1e-7");
 }

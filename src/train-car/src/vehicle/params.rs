@@ -1,9 +1,15 @@
 //! The vehicle's parameters: which model, its masses and suspension (Table 5.10), the
-//! run (speed, start position, wheels), and their validation.
+//! run (speed, start position, wheels), and their validation. The range of each
+//! numeric parameter is declared once, as `min`/`max` in
+//! `modelDescription/SftTrainCar.xml`, and checked here from the generated table.
 
 use serde::{Deserialize, Serialize};
+use sft_fmi2::range::short;
+use sft_fmi2::RealVar;
 use sft_track::Irregularity;
 use std::fmt;
+
+use crate::fmu::md::{self, names, vars::*};
 
 /// The four vehicle models of thesis section 4.2, behind one integer parameter.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -27,7 +33,7 @@ impl VehicleModel {
             3 => Ok(VehicleModel::SprungMass),
             4 => Ok(VehicleModel::Car6Dof),
             other => Err(ParamError::new(
-                "vehicle_model",
+                names::VEHICLE_MODEL,
                 format!(
                     "must be 1 (moving load), 2 (moving mass), 3 (moving sprung mass) or \
                      4 (6-DOF train car), got {other}"
@@ -66,12 +72,6 @@ impl fmt::Display for ParamError {
 }
 
 impl std::error::Error for ParamError {}
-
-/// FMU variable names of the irregularity parameters, for [`ParamError::name`].
-/// The vehicle checks them too because a [`VehicleParams`] can be built in Rust without
-/// going through [`Irregularity::from_parameters`].
-pub(crate) const IRREGULARITY_AMPLITUDE: &str = "irregularity.amplitude";
-pub(crate) const IRREGULARITY_WAVELENGTH: &str = "irregularity.wavelength";
 
 /// Everything that defines one car and its run. Field comments give the FMU variable
 /// name and the unit. Defaults: Table 5.10, the 6-DOF model at 100 m/s.
@@ -212,57 +212,82 @@ pub fn static_wheel_load(p: &VehicleParams) -> f64 {
 /// squares and products stay finite.
 const MAX_RATE: f64 = 1e12;
 
-/// Shortest internal step accepted: below it a communication step of a
-/// second would take more than ten million substeps.
-pub const MIN_SUBSTEP: f64 = 1e-7;
+/// A Real parameter against the range its modelDescription declares.
+fn declared(var: RealVar, value: f64) -> Result<(), ParamError> {
+    let v = md::TABLE.real_spec(var);
+    v.check_range(value).map_err(|reason| ParamError::new(v.name, reason))
+}
 
 impl VehicleParams {
     /// Checks every parameter, whichever model is selected, so that a wrong value is
-    /// reported when it is set and not on the day someone switches model.
+    /// reported when it is set and not on the day someone switches model: first each
+    /// against its declared range, then the relations between them.
     pub fn validate(&self) -> Result<(), ParamError> {
-        self.validate_run()?;
-        for (name, value) in [
-            ("car.m_c", self.m_c),
-            ("car.m_b", self.m_b),
-            ("car.J_c", self.j_c),
-            ("car.J_b", self.j_b),
-            ("suspension.k_s1", self.k_s1),
-            ("suspension.k_s2", self.k_s2),
-            ("car.L_b", self.l_b),
-            ("car.L_c", self.l_c),
-            ("load.P0", self.p0),
-            ("sprung.mass", self.sprung_mass),
-            ("sprung.k", self.sprung_k),
-            ("g", self.g),
-            ("solver.max_substep", self.max_substep),
-        ] {
-            positive(name, value)?;
-        }
-        for (name, value) in [
-            ("car.m_w", self.m_w),
-            ("suspension.c_s1", self.c_s1),
-            ("suspension.c_s2", self.c_s2),
-            ("sprung.c", self.sprung_c),
-        ] {
-            non_negative(name, value)?;
-        }
-        if self.l_c <= self.l_b {
+        self.check_declared_ranges()?;
+        if self.model == VehicleModel::Car6Dof && self.n_wheels != 4 {
             return Err(ParamError::new(
-                "car.L_c",
+                names::N_WHEELS,
                 format!(
-                    "must exceed car.L_b = {} m, got {} m: the bogies would overlap",
-                    self.l_b, self.l_c
+                    "must be 4 for the 6-DOF car, got {}: fewer wheels are for the \
+                     moving-load, moving-mass and sprung-mass models",
+                    self.n_wheels
                 ),
             ));
         }
-        self.validate_rates()?;
-        if self.max_substep < MIN_SUBSTEP {
+        if self.l_c <= self.l_b {
             return Err(ParamError::new(
-                "solver.max_substep",
-                format!("must be at least {MIN_SUBSTEP:e} s, got {:e} s", self.max_substep),
+                names::CAR_L_C,
+                format!(
+                    "must exceed {} = {} m, got {} m: the bogies would overlap",
+                    names::CAR_L_B,
+                    short(self.l_b),
+                    short(self.l_c)
+                ),
             ));
         }
-        self.validate_irregularity()
+        self.validate_rates()
+    }
+
+    /// Every numeric parameter the struct holds against the range declared in
+    /// `modelDescription/SftTrainCar.xml` (the irregularity's only when it is
+    /// harmonic: otherwise the struct holds no amplitude or wavelength).
+    pub fn check_declared_ranges(&self) -> Result<(), ParamError> {
+        let wheels = md::TABLE.integer_spec(N_WHEELS);
+        wheels
+            .check_range(self.n_wheels as f64)
+            .map_err(|reason| ParamError::new(wheels.name, reason))?;
+        for (var, value) in [
+            (SPEED, self.speed),
+            (X_START, self.x_start),
+            (CAR_M_C, self.m_c),
+            (CAR_M_B, self.m_b),
+            (CAR_M_W, self.m_w),
+            (CAR_J_C, self.j_c),
+            (CAR_J_B, self.j_b),
+            (CAR_L_B, self.l_b),
+            (CAR_L_C, self.l_c),
+            (SUSPENSION_K_S1, self.k_s1),
+            (SUSPENSION_C_S1, self.c_s1),
+            (SUSPENSION_K_S2, self.k_s2),
+            (SUSPENSION_C_S2, self.c_s2),
+            (LOAD_P0, self.p0),
+            (SPRUNG_MASS, self.sprung_mass),
+            (SPRUNG_K, self.sprung_k),
+            (SPRUNG_C, self.sprung_c),
+            (G, self.g),
+            (SOLVER_MAX_SUBSTEP, self.max_substep),
+        ] {
+            declared(var, value)?;
+        }
+        if let Irregularity::Harmonic {
+            amplitude,
+            wavelength,
+        } = self.irregularity
+        {
+            declared(IRREGULARITY_AMPLITUDE, amplitude)?;
+            declared(IRREGULARITY_WAVELENGTH, wavelength)?;
+        }
+        Ok(())
     }
 
     /// Each suspension's stiffness and damping over the mass (and lever) it
@@ -272,77 +297,38 @@ impl VehicleParams {
     fn validate_rates(&self) -> Result<(), ParamError> {
         let lever_b = (self.l_b / 2.0).powi(2);
         let lever_c = (self.l_c / 2.0).powi(2);
+        let bogie_pitch = format!("{} and {}", names::CAR_J_B, names::CAR_L_B);
+        let body_pitch = format!("{} and {}", names::CAR_J_C, names::CAR_L_C);
+        let (k1, c1, k2, c2) = (
+            (names::SUSPENSION_K_S1, self.k_s1),
+            (names::SUSPENSION_C_S1, self.c_s1),
+            (names::SUSPENSION_K_S2, self.k_s2),
+            (names::SUSPENSION_C_S2, self.c_s2),
+        );
         let rates = [
-            ("suspension.k_s1", "car.m_b", self.k_s1 / self.m_b),
-            ("suspension.k_s1", "car.J_b and car.L_b", self.k_s1 * lever_b / self.j_b),
-            ("suspension.c_s1", "car.m_b", self.c_s1 / self.m_b),
-            ("suspension.c_s1", "car.J_b and car.L_b", self.c_s1 * lever_b / self.j_b),
-            ("suspension.k_s2", "car.m_c", self.k_s2 / self.m_c),
-            ("suspension.k_s2", "car.m_b", self.k_s2 / self.m_b),
-            ("suspension.k_s2", "car.J_c and car.L_c", self.k_s2 * lever_c / self.j_c),
-            ("suspension.c_s2", "car.m_c", self.c_s2 / self.m_c),
-            ("suspension.c_s2", "car.m_b", self.c_s2 / self.m_b),
-            ("suspension.c_s2", "car.J_c and car.L_c", self.c_s2 * lever_c / self.j_c),
-            ("sprung.k", "sprung.mass", self.sprung_k / self.sprung_mass),
-            ("sprung.c", "sprung.mass", self.sprung_c / self.sprung_mass),
+            (k1, names::CAR_M_B, self.k_s1 / self.m_b),
+            (k1, &bogie_pitch, self.k_s1 * lever_b / self.j_b),
+            (c1, names::CAR_M_B, self.c_s1 / self.m_b),
+            (c1, &bogie_pitch, self.c_s1 * lever_b / self.j_b),
+            (k2, names::CAR_M_C, self.k_s2 / self.m_c),
+            (k2, names::CAR_M_B, self.k_s2 / self.m_b),
+            (k2, &body_pitch, self.k_s2 * lever_c / self.j_c),
+            (c2, names::CAR_M_C, self.c_s2 / self.m_c),
+            (c2, names::CAR_M_B, self.c_s2 / self.m_b),
+            (c2, &body_pitch, self.c_s2 * lever_c / self.j_c),
+            ((names::SPRUNG_K, self.sprung_k), names::SPRUNG_MASS, self.sprung_k / self.sprung_mass),
+            ((names::SPRUNG_C, self.sprung_c), names::SPRUNG_MASS, self.sprung_c / self.sprung_mass),
         ];
-        for (name, over, rate) in rates {
+        for ((name, value), over, rate) in rates {
             if !rate.is_finite() || rate > MAX_RATE {
                 return Err(ParamError::new(
                     name,
                     format!(
                         "over {over} gives a rate of {rate:e} (1/s2 or 1/s), beyond the {MAX_RATE:e} \
-                         that can be integrated: check {name} = {:e}, and {over}",
-                        self.value_of(name)
+                         that can be integrated: check {name} = {value:e}, and {over}"
                     ),
                 ));
             }
-        }
-        Ok(())
-    }
-
-    fn value_of(&self, name: &str) -> f64 {
-        match name {
-            "suspension.k_s1" => self.k_s1,
-            "suspension.c_s1" => self.c_s1,
-            "suspension.k_s2" => self.k_s2,
-            "suspension.c_s2" => self.c_s2,
-            "sprung.k" => self.sprung_k,
-            _ => self.sprung_c,
-        }
-    }
-
-    fn validate_run(&self) -> Result<(), ParamError> {
-        if !(1..=4).contains(&self.n_wheels) {
-            return Err(ParamError::new(
-                "n_wheels",
-                format!("must be between 1 and 4, got {}", self.n_wheels),
-            ));
-        }
-        if self.model == VehicleModel::Car6Dof && self.n_wheels != 4 {
-            return Err(ParamError::new(
-                "n_wheels",
-                format!(
-                    "must be 4 for the 6-DOF car, got {}: fewer wheels are for the \
-                     moving-load, moving-mass and sprung-mass models",
-                    self.n_wheels
-                ),
-            ));
-        }
-        finite("speed", self.speed)?;
-        finite("x_start", self.x_start)
-    }
-
-    fn validate_irregularity(&self) -> Result<(), ParamError> {
-        if let Irregularity::Harmonic {
-            amplitude,
-            wavelength,
-        } = self.irregularity
-        {
-            sft_track::check_amplitude(amplitude)
-                .map_err(|e| ParamError::new(IRREGULARITY_AMPLITUDE, e))?;
-            sft_track::check_wavelength(wavelength)
-                .map_err(|e| ParamError::new(IRREGULARITY_WAVELENGTH, e))?;
         }
         Ok(())
     }
@@ -373,35 +359,6 @@ impl VehicleParams {
             VehicleModel::MovingLoad => 0.0,
             _ => static_wheel_load(self) / self.g,
         }
-    }
-}
-
-fn finite(name: &'static str, value: f64) -> Result<(), ParamError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(ParamError::new(
-            name,
-            format!("must be finite, got {value}"),
-        ))
-    }
-}
-
-fn positive(name: &'static str, value: f64) -> Result<(), ParamError> {
-    finite(name, value)?;
-    if value > 0.0 {
-        Ok(())
-    } else {
-        Err(ParamError::new(name, format!("must be > 0, got {value}")))
-    }
-}
-
-fn non_negative(name: &'static str, value: f64) -> Result<(), ParamError> {
-    finite(name, value)?;
-    if value >= 0.0 {
-        Ok(())
-    } else {
-        Err(ParamError::new(name, format!("must be >= 0, got {value}")))
     }
 }
 
@@ -492,7 +449,7 @@ mod tests {
             irregularity,
             ..Default::default()
         };
-        assert_eq!(p.validate().unwrap_err().name, IRREGULARITY_WAVELENGTH);
+        assert_eq!(p.validate().unwrap_err().name, names::IRREGULARITY_WAVELENGTH);
     }
 
     #[test]
