@@ -89,7 +89,7 @@ fn every_parameter_is_read_by_the_model() {
     }
 }
 
-/// A value outside a declared bound, far enough (1 or half the bound) that the
+/// A Real outside a declared bound, far enough (1 or half the bound) that the
 /// layer's magnitude check, which runs first, lets it through to `validate`.
 fn outside(b: f64, lower: bool) -> f64 {
     let step = b.abs().max(1.0) * 0.5;
@@ -111,14 +111,17 @@ fn declared_ranges_are_enforced() {
             let Some(b) = bound else { continue };
             bounds += 1;
             let mut inst = enabled_for(v.name);
-            let x = outside(b, lower);
+            let x = match v.ty {
+                VarType::Integer => b + if lower { -1.0 } else { 1.0 },
+                _ => outside(b, lower),
+            };
             match v.ty {
-                VarType::Integer => inst.set_values(&[v.vr], &[x.round() as i32]).unwrap(),
+                VarType::Integer => inst.set_values(&[v.vr], &[x as i32]).unwrap(),
                 _ => inst.set_values(&[v.vr], &[x]).unwrap(),
             };
             inst.enter_initialization_mode().unwrap();
             let e = inst.exit_initialization_mode().unwrap_err().message;
-            let shown = sft_fmi2::range::short(if v.ty == VarType::Integer { x.round() } else { x });
+            let shown = sft_fmi2::range::short(x);
             // the irregularity is checked by sft_track's own words when it is read
             let named = e.contains(&format!("'{}'", v.name)) || e.contains(&v.name.replace('.', " "));
             assert!(named && e.contains(&shown), "{} = {shown}: {e}", v.name);
