@@ -25,8 +25,8 @@ impl Range {
 
     /// Whether `x` lies within the bounds (NaN never does when one is declared).
     pub fn contains(&self, x: f64) -> bool {
-        // map_or, not is_none_or: rust-version 1.80
-        self.min.map_or(true, |lo| x >= lo) && self.max.map_or(true, |hi| x <= hi)
+        // `all` over the Option, not is_none_or: rust-version 1.80
+        self.min.into_iter().all(|lo| x >= lo) && self.max.into_iter().all(|hi| x <= hi)
     }
 }
 

@@ -117,7 +117,8 @@ fn refused(h: &Host, status: c_int, expect: &str) {
 fn null_arrays_with_a_count_are_refused() {
     let null_vr: *const u32 = std::ptr::null();
     let vr = [VR_U, VR_Y];
-    let cases: Vec<(&str, &str, fn(&Host, *const u32) -> c_int)> = vec![
+    type Probe = fn(&Host, *const u32) -> c_int;
+    let cases: Vec<(&str, &str, Probe)> = vec![
         ("fmi2GetReal vr", "vr[] is NULL but its count is 2", |h, vr| unsafe { fmi::fmi2GetReal(h.c, vr, 2, [0.0; 2].as_mut_ptr()) }),
         ("fmi2GetReal value", "value[] is NULL but its count is 2", |h, vr| unsafe { fmi::fmi2GetReal(h.c, vr, 2, std::ptr::null_mut()) }),
         ("fmi2GetInteger value", "value[] is NULL", |h, vr| unsafe { fmi::fmi2GetInteger(h.c, vr, 2, std::ptr::null_mut()) }),

@@ -443,12 +443,15 @@ impl TunnelParams {
     /// parameters select, so a host that reads the ranges and this check agree.
     /// Values are found by the variable's field name, as the FMU glue maps them.
     pub fn check_declared_ranges(&self) -> Result<(), ParamError> {
-        let values = serde_json::to_value(self).map_err(|e| ParamError::new("parameters", e.to_string()))?;
+        let values =
+            serde_json::to_value(self).map_err(|e| ParamError::new("parameters", e.to_string()))?;
         let numeric = |v: &&VarSpec| {
             v.causality == Causality::Parameter && matches!(v.ty, VarType::Real | VarType::Integer)
         };
         for v in md::TABLE.variables.iter().filter(numeric) {
-            let Some(field) = crate::fmu::field_name(v.name) else { continue };
+            let Some(field) = crate::fmu::field_name(v.name) else {
+                continue;
+            };
             let value = values
                 .get(&field)
                 .ok_or_else(|| ParamError::new(v.name, "has no field in the tunnel model"))?;
@@ -660,4 +663,3 @@ fn choice(name: &str, v: i32, allowed: &[(i32, &str)]) -> Result<(), ParamError>
         ))
     }
 }
-

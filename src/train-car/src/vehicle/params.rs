@@ -215,7 +215,8 @@ const MAX_RATE: f64 = 1e12;
 /// A Real parameter against the range its modelDescription declares.
 fn declared(var: RealVar, value: f64) -> Result<(), ParamError> {
     let v = md::TABLE.real_spec(var);
-    v.check_range(value).map_err(|reason| ParamError::new(v.name, reason))
+    v.check_range(value)
+        .map_err(|reason| ParamError::new(v.name, reason))
 }
 
 impl VehicleParams {
@@ -316,8 +317,16 @@ impl VehicleParams {
             (c2, names::CAR_M_C, self.c_s2 / self.m_c),
             (c2, names::CAR_M_B, self.c_s2 / self.m_b),
             (c2, &body_pitch, self.c_s2 * lever_c / self.j_c),
-            ((names::SPRUNG_K, self.sprung_k), names::SPRUNG_MASS, self.sprung_k / self.sprung_mass),
-            ((names::SPRUNG_C, self.sprung_c), names::SPRUNG_MASS, self.sprung_c / self.sprung_mass),
+            (
+                (names::SPRUNG_K, self.sprung_k),
+                names::SPRUNG_MASS,
+                self.sprung_k / self.sprung_mass,
+            ),
+            (
+                (names::SPRUNG_C, self.sprung_c),
+                names::SPRUNG_MASS,
+                self.sprung_c / self.sprung_mass,
+            ),
         ];
         for ((name, value), over, rate) in rates {
             if !rate.is_finite() || rate > MAX_RATE {
@@ -449,7 +458,10 @@ mod tests {
             irregularity,
             ..Default::default()
         };
-        assert_eq!(p.validate().unwrap_err().name, names::IRREGULARITY_WAVELENGTH);
+        assert_eq!(
+            p.validate().unwrap_err().name,
+            names::IRREGULARITY_WAVELENGTH
+        );
     }
 
     #[test]
