@@ -130,6 +130,27 @@ pub struct Kinematics {
     pub az: f64,
 }
 
+/// Wave kinematics along a line of points (see [`Sea::wave_kinematics_line`]).
+#[derive(Clone, Debug, Default)]
+pub struct KinematicsLine {
+    pub uy: Vec<f64>,
+    pub uz: Vec<f64>,
+    pub ay: Vec<f64>,
+    pub az: Vec<f64>,
+}
+
+impl KinematicsLine {
+    /// Zeros at `n` points.
+    pub fn new(n: usize) -> KinematicsLine {
+        KinematicsLine {
+            uy: vec![0.0; n],
+            uz: vec![0.0; n],
+            ay: vec![0.0; n],
+            az: vec![0.0; n],
+        }
+    }
+}
+
 /// FFT-synthesised beam-sea series over one record.
 #[derive(Clone, Debug, Default)]
 struct Tables {
@@ -376,17 +397,9 @@ impl Sea {
     }
 
     /// Fills the wave kinematics (no current, no ramp) at `x_j = x0 + j dx`,
-    /// j = 0..uy.len(), into the four arrays (they are overwritten).
-    pub fn wave_kinematics_line(
-        &self,
-        t: f64,
-        x0: f64,
-        dx: f64,
-        uy: &mut [f64],
-        uz: &mut [f64],
-        ay: &mut [f64],
-        az: &mut [f64],
-    ) {
+    /// j = 0..out.uy.len(), into `out` (overwritten; the four arrays of equal length).
+    pub fn wave_kinematics_line(&self, t: f64, x0: f64, dx: f64, out: &mut KinematicsLine) {
+        let KinematicsLine { uy, uz, ay, az } = out;
         let n = uy.len();
         if self.kind == WAVES_NONE || self.beam {
             let k = self.wave_kinematics(x0, t);
@@ -396,11 +409,8 @@ impl Sea {
             az.iter_mut().for_each(|v| *v = k.az);
             return;
         }
-        for j in 0..n {
-            uy[j] = 0.0;
-            uz[j] = 0.0;
-            ay[j] = 0.0;
-            az[j] = 0.0;
+        for v in [&mut *uy, &mut *uz, &mut *ay, &mut *az] {
+            v.iter_mut().for_each(|v| *v = 0.0);
         }
         for &i in &self.active {
             let c = &self.components[i];

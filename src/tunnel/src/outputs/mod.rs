@@ -1,6 +1,18 @@
-//! Inputs and outputs exchanged with the FMI glue.
+//! Inputs and outputs exchanged with the FMI glue, and their evaluation from the state:
+//! the monitor stations ([`monitors`]), the profile along the tunnel with running
+//! extremes ([`profile`]), the rail under each contact ([`rail`]) and the cable tensions.
+
+mod monitors;
+mod profile;
+mod rail;
+
+pub use monitors::parse_monitors;
+pub(crate) use rail::RailCoefs;
 
 use serde::{Deserialize, Serialize};
+
+use crate::dst::{GridScratch, SineGrid};
+use crate::model::Tunnel;
 
 /// One moving contact (a wheel) as the tunnel sees it during a communication step.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -194,4 +206,86 @@ pub struct CalculatedParams {
     pub station_grid_intervals: usize,
     /// Irregular sea: number of wave components (1: regular).
     pub wave_components: usize,
+}
+
+/// The outputs kept with the state (serialised: the running extremes go on after a
+/// restore).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub(crate) struct ModelOutputs {
+    pub(crate) monitors: Vec<MonitorOutputs>,
+    pub(crate) profile: ProfileOutputs,
+    pub(crate) cables: CableOutputs,
+}
+
+/// Work arrays of the outputs.
+#[derive(Clone, Default)]
+pub(crate) struct OutputScratch {
+    /// Profile grid: transform scratch, the five fields at the points, the two curvature
+    /// coefficient vectors.
+    pg: GridScratch,
+    prof: [Vec<f64>; 5],
+    pc: [Vec<f64>; 2],
+    /// Rail coefficients per mode of the current state.
+    pub(crate) rail: RailCoefs,
+}
+
+impl OutputScratch {
+    pub(crate) fn new(profile: &SineGrid, nmax: usize) -> OutputScratch {
+        let np = profile.points();
+        OutputScratch {
+            pg: profile.scratch(),
+            prof: std::array::from_fn(|_| vec![0.0; np]),
+            pc: std::array::from_fn(|_| vec![0.0; nmax]),
+            rail: RailCoefs::default(),
+        }
+    }
+}
+
+impl Tunnel {
+    /// Evaluates every output for the current state; `reset` restarts the running
+    /// extremes.
+    pub(crate) fn update_outputs(&mut self, reset: bool) {
+        let d = self.d.clone().expect("caches");
+        self.update_monitors(&d);
+        self.update_profile(&d, reset);
+        self.update_cables(&d, reset);
+        self.fill_rail();
+    }
+
+    /// Smallest cable tension now and the slack flags.
+    fn update_cables(&mut self, d: &crate::derived::Derived, reset: bool) {
+        let tmin = d
+            .support
+            .min_tension(&d.stations, &self.state.u, &d.lay, &mut self.sc.sup);
+        let co = &mut self.out.cables;
+        let slack = tmin <= 0.0;
+        if reset {
+            *co = CableOutputs {
+                min_tension: tmin,
+                slack,
+                min_tension_ever: tmin,
+                slack_ever: slack,
+            };
+        } else {
+            co.min_tension = tmin;
+            co.slack = slack;
+            co.min_tension_ever = co.min_tension_ever.min(tmin);
+            co.slack_ever |= slack;
+        }
+    }
+
+    /// Monitor stations (`monitors.x`).
+    pub fn monitors(&self) -> &[MonitorOutputs] {
+        &self.out.monitors
+    }
+
+    /// Profile along the tunnel with running extremes.
+    pub fn profile(&self) -> &ProfileOutputs {
+        &self.out.profile
+    }
+
+    /// Smallest cable tension and slack flags.
+    pub fn cables(&self) -> CableOutputs {
+        self.out.cables
+    }
 }
