@@ -39,6 +39,7 @@ studies: fmus venv
 
 rust-test:
 	$(CARGO) test --workspace --quiet
+	$(CARGO) clippy --workspace --all-targets -- -D warnings
 
 py-test: fmus venv
 	$(PY) -m pytest -q harness/tests tests

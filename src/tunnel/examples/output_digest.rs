@@ -83,7 +83,10 @@ fn outputs(t: &mut Tunnel, contacts: &[ContactInput], time: f64, d: &mut Digest)
     d.all("u", t.modal_displacement());
     d.all("v", t.modal_velocity());
     d.all("w_at", &t.displacement_at(0.37 * t.params().tunnel_length));
-    d.all("fh", &t.hydro_force_per_length(0.61 * t.params().tunnel_length, time));
+    d.all(
+        "fh",
+        &t.hydro_force_per_length(0.61 * t.params().tunnel_length, time),
+    );
     d.f("iters", t.last_solver_iterations() as f64);
 }
 
@@ -142,7 +145,8 @@ fn run(case: &Case, dump: bool) -> (usize, u64) {
     (case.steps, d.h)
 }
 
-fn cases() -> Vec<Case> {
+/// Regular seas and currents of Table 6.1 on the three linear-algebra paths.
+fn calm_cases() -> Vec<Case> {
     let mut out = Vec::new();
     let lc = |n| TunnelParams::load_case(n).expect("load case");
     out.push(Case {
@@ -177,6 +181,13 @@ fn cases() -> Vec<Case> {
         both_tracks: false,
         jumping: true,
     });
+    out
+}
+
+/// Irregular and oblique seas, off-grid stations.
+fn sea_cases() -> Vec<Case> {
+    let lc = |n| TunnelParams::load_case(n).expect("load case");
+    let mut out = Vec::new();
     let mut p = lc(0);
     p.waves_type = WAVES_JONSWAP;
     p.waves_height = 3.0;
@@ -227,7 +238,7 @@ fn cases() -> Vec<Case> {
 
 fn main() {
     let dump = std::env::args().any(|a| a == "dump");
-    for case in cases() {
+    for case in calm_cases().into_iter().chain(sea_cases()) {
         let (n, h) = run(&case, dump);
         println!("{:<52} steps {n:4}  digest {h:016x}", case.name);
     }

@@ -11,7 +11,11 @@ impl Derived {
     /// `Fy` up-signed as given, `Fz` turned to + up, and the torque of both about the
     /// axis from the track's eccentricity and the rail height.
     pub(crate) fn contact_load(&self, c: &ContactInput) -> [f64; 3] {
-        let e = if c.track == 2 { self.ecc[1] } else { self.ecc[0] };
+        let e = if c.track == 2 {
+            self.ecc[1]
+        } else {
+            self.ecc[0]
+        };
         let fz = -c.fz;
         let fy = c.fy;
         [fy, fz, e * fz - self.rail_h * fy]

@@ -190,10 +190,26 @@ fn not_positive(value: f64) -> bool {
 /// The section must have stiffness and inertia.
 fn check_section(section: &Section) -> Result<(), ParamError> {
     for (value, name, reason) in [
-        (section.ei, "section.bending_stiffness", "EI is zero: give the moduli or an override > 0"),
-        (section.gj, "section.torsional_stiffness", "GJ is zero: give the moduli or an override > 0"),
-        (section.mass, "section.mass", "the mass per length is zero: give densities or an override > 0"),
-        (section.torsional_inertia, "section.torsional_inertia", "the torsional mass moment is zero"),
+        (
+            section.ei,
+            "section.bending_stiffness",
+            "EI is zero: give the moduli or an override > 0",
+        ),
+        (
+            section.gj,
+            "section.torsional_stiffness",
+            "GJ is zero: give the moduli or an override > 0",
+        ),
+        (
+            section.mass,
+            "section.mass",
+            "the mass per length is zero: give densities or an override > 0",
+        ),
+        (
+            section.torsional_inertia,
+            "section.torsional_inertia",
+            "the torsional mass moment is zero",
+        ),
     ] {
         if not_positive(value) {
             return Err(ParamError::new(name, reason));
@@ -355,10 +371,9 @@ fn static_equilibrium(
     for it in 0..iterations {
         set_support(d, stations, p, dense)?;
         let mut u = vec![0.0; d.lay.ntot];
-        d.solve_static(&d.f_perm.clone(), &mut u, sc)
-            .map_err(|e| {
-                ParamError::new("cables.layout", format!("static equilibrium failed: {e}"))
-            })?;
+        d.solve_static(&d.f_perm.clone(), &mut u, sc).map_err(|e| {
+            ParamError::new("cables.layout", format!("static equilibrium failed: {e}"))
+        })?;
         let last = it + 1 == iterations;
         for s in stations.iter_mut() {
             let [wy, wz, ph] = d.eval_at(&u, s.x);

@@ -171,8 +171,9 @@ impl Tunnel {
         fc.iter_mut().for_each(|v| *v = 0.0);
         d.add_contact_forces(contacts, t, t, fc);
         let st = &mut self.state;
-        for i in 0..d.lay.ntot {
-            st.a[i] += (fc[i] - st.fc_last[i]) / d.mass[i];
+        let old = st.fc_last.iter().zip(&d.mass);
+        for ((a, f), (f0, m)) in st.a.iter_mut().zip(fc.iter()).zip(old) {
+            *a += (f - f0) / m;
         }
         st.fc_last.copy_from_slice(fc);
     }

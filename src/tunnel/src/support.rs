@@ -11,7 +11,6 @@ use crate::dst::{sin_int, GridScratch, SineGrid};
 use crate::modes::{Layout, SinCos};
 use crate::params::SUPPORT_SMEARED;
 
-
 /// Where the fields are evaluated for the stations.
 pub(crate) enum StationEval {
     /// Stations on the even grid x_j = j L/p; `slot[j-1]` = station index or usize::MAX.
@@ -21,7 +20,12 @@ pub(crate) enum StationEval {
 }
 
 impl StationEval {
-    pub(crate) fn build(stations: &[Station], l: f64, nmax: usize, force_fft: bool) -> Option<StationEval> {
+    pub(crate) fn build(
+        stations: &[Station],
+        l: f64,
+        nmax: usize,
+        force_fft: bool,
+    ) -> Option<StationEval> {
         if stations.is_empty() {
             return None;
         }
@@ -163,7 +167,6 @@ impl StationEval {
     }
 }
 
-
 #[derive(Clone, Default)]
 pub(crate) struct SupportScratch {
     pub(crate) vy: Vec<f64>,
@@ -198,7 +201,6 @@ impl SupportScratch {
         }
     }
 }
-
 
 /// The support stiffness: the station evaluation and the stiffness per point.
 pub(crate) struct Support {

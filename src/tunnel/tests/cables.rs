@@ -1,8 +1,6 @@
 //! Cable station stiffness against Appendix B (eqs. B.5, B.8, B.12, B.16), the
 //! sway-torsion coupling of eq. 4.19, Table 5.4 and the JSON layout.
 
-#![allow(clippy::field_reassign_with_default)]
-
 use sft_tunnel::cables::{parse_layout_json, Cable, Station};
 use sft_tunnel::TunnelParams;
 use std::f64::consts::PI;

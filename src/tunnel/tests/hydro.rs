@@ -2,8 +2,6 @@
 //! length on a held structure, its modal projection, and irregular seas (variance and
 //! spectrum).
 
-#![allow(clippy::field_reassign_with_default)]
-
 use rustfft::num_complex::Complex;
 use rustfft::FftPlanner;
 use sft_tunnel::params::*;
@@ -12,12 +10,13 @@ use sft_tunnel::{Tunnel, TunnelParams};
 use std::f64::consts::PI;
 
 fn regular(h: f64, t: f64) -> TunnelParams {
-    let mut p = TunnelParams::default();
-    p.waves_type = WAVES_REGULAR;
-    p.waves_height = h;
-    p.waves_period = t;
-    p.waves_ramp_duration = 0.0;
-    p
+    TunnelParams {
+        waves_type: WAVES_REGULAR,
+        waves_height: h,
+        waves_period: t,
+        waves_ramp_duration: 0.0,
+        ..Default::default()
+    }
 }
 
 #[test]
@@ -193,11 +192,13 @@ fn variance(x: &[f64]) -> f64 {
 #[test]
 fn irregular_sea_variance_and_spectrum() {
     for kind in [WAVES_JONSWAP, WAVES_PIERSON_MOSKOWITZ] {
-        let mut p = TunnelParams::default();
-        p.waves_type = kind;
-        p.waves_height = 4.5;
-        p.waves_period = 12.0;
-        p.waves_seed = 7;
+        let p = TunnelParams {
+            waves_type: kind,
+            waves_height: 4.5,
+            waves_period: 12.0,
+            waves_seed: 7,
+            ..Default::default()
+        };
         let sea = Sea::new(&p);
         let (dt, eta) = sea.eta_record().unwrap();
         let var = variance(eta);
@@ -254,10 +255,12 @@ fn irregular_sea_variance_and_spectrum() {
         }
     }
     // another seed gives another sea, the same seed the same
-    let mut p = TunnelParams::default();
-    p.waves_type = WAVES_JONSWAP;
-    p.waves_height = 4.5;
-    p.waves_period = 12.0;
+    let mut p = TunnelParams {
+        waves_type: WAVES_JONSWAP,
+        waves_height: 4.5,
+        waves_period: 12.0,
+        ..Default::default()
+    };
     let a = Sea::new(&p).wave_kinematics(0.0, 10.0);
     let b = Sea::new(&p).wave_kinematics(0.0, 10.0);
     p.waves_seed = 2;

@@ -2,8 +2,6 @@
 //! the communication step, dense versus matrix-free linear algebra, and bit-identical
 //! state restore.
 
-#![allow(clippy::field_reassign_with_default)]
-
 use sft_tunnel::params::*;
 use sft_tunnel::{ContactInput, Tunnel, TunnelParams};
 
@@ -71,11 +69,12 @@ fn free_vibration_energy_drift(p: TunnelParams) -> (f64, f64) {
 }
 
 fn undamped() -> TunnelParams {
-    let mut p = TunnelParams::default();
-    p.tunnel_damping_ratio = 0.0;
-    p.hydro_drag_coefficient = 0.0;
-    p.solver_max_substep = 0.05;
-    p
+    TunnelParams {
+        tunnel_damping_ratio: 0.0,
+        hydro_drag_coefficient: 0.0,
+        solver_max_substep: 0.05,
+        ..Default::default()
+    }
 }
 
 #[test]
@@ -330,8 +329,10 @@ fn rail_datum_is_the_static_shape_or_the_undeformed_line() {
         r.z.abs() < 1e-12 && r.vz.abs() < 1e-12,
         "static datum: the rail starts at zero ({r:?})"
     );
-    let mut p = TunnelParams::default();
-    p.rail_datum = DATUM_UNDEFORMED;
+    let p = TunnelParams {
+        rail_datum: DATUM_UNDEFORMED,
+        ..Default::default()
+    };
     let t = Tunnel::new(p).unwrap();
     let w = t.displacement_at(500.0);
     let r = t.rail(&probe, false);
@@ -351,8 +352,10 @@ fn rail_datum_is_the_static_shape_or_the_undeformed_line() {
 
 #[test]
 fn thesis_torsional_inertia_option() {
-    let mut p = TunnelParams::default();
-    p.section_torsional_inertia_model = TORSIONAL_INERTIA_THESIS;
+    let p = TunnelParams {
+        section_torsional_inertia_model: TORSIONAL_INERTIA_THESIS,
+        ..Default::default()
+    };
     let t = Tunnel::new(p).unwrap();
     let c = t.calculated();
     let jm = c.mass * (9.0f64.powi(2) + 7.75f64.powi(2)) / 4.0;

@@ -5,23 +5,22 @@
 //!           / (omega_n^2 - Omega_n^2) sin(n pi x/L)`, `Omega_n = n pi v/L`,
 //! `omega_n = (n pi/L)^2 sqrt(EI/m)`, for a downward force P entering at t = 0.
 
-#![allow(clippy::field_reassign_with_default)]
-
 use sft_tunnel::params::CABLES_NONE;
 use sft_tunnel::{ContactInput, Tunnel, TunnelParams};
 use std::f64::consts::PI;
 
 fn bare_beam(nz: i32) -> TunnelParams {
-    let mut p = TunnelParams::default();
-    p.water_density = 0.0;
-    p.cables_layout = CABLES_NONE;
-    p.tunnel_damping_ratio = 0.0;
-    p.tunnel_permanent_loads = false;
-    p.tunnel_n_modes_y = 1;
-    p.tunnel_n_modes_z = nz;
-    p.tunnel_n_modes_phi = 1;
-    p.monitors_x = "0.5L".into();
-    p
+    TunnelParams {
+        water_density: 0.0,
+        cables_layout: CABLES_NONE,
+        tunnel_damping_ratio: 0.0,
+        tunnel_permanent_loads: false,
+        tunnel_n_modes_y: 1,
+        tunnel_n_modes_z: nz,
+        tunnel_n_modes_phi: 1,
+        monitors_x: "0.5L".into(),
+        ..Default::default()
+    }
 }
 
 fn fryba_midspan(p: f64, v: f64, l: f64, ei: f64, m: f64, t: f64, terms: usize) -> f64 {

@@ -1,7 +1,5 @@
 //! Parameter validation and the load-case presets of Table 6.1.
 
-#![allow(clippy::field_reassign_with_default)]
-
 use sft_tunnel::params::*;
 use sft_tunnel::{Tunnel, TunnelParams};
 
@@ -94,20 +92,24 @@ fn refused_parameters_are_named_with_the_fmu_name() {
         assert_eq!(Tunnel::new(p).unwrap_err().name, name);
     }
     // bad JSON is caught by Tunnel::new with the parameter's name
-    let mut p = TunnelParams::default();
-    p.cables_layout = CABLES_JSON;
-    p.cables_layout_json = "{\"stations\": 3}".into();
+    let p = TunnelParams {
+        cables_layout: CABLES_JSON,
+        cables_layout_json: "{\"stations\": 3}".into(),
+        ..Default::default()
+    };
     assert_eq!(Tunnel::new(p).unwrap_err().name, "cables.layout_json");
 }
 
 #[test]
 fn monitors_accept_metres_and_fractions_of_l() {
-    let mut p = TunnelParams::default();
-    p.tunnel_length = 30_000.0;
-    p.tunnel_n_modes_z = 60;
-    p.tunnel_n_modes_y = 60;
-    p.tunnel_n_modes_phi = 20;
-    p.monitors_x = "0.25L, 15000; 0.75 L".into();
+    let mut p = TunnelParams {
+        tunnel_length: 30_000.0,
+        tunnel_n_modes_z: 60,
+        tunnel_n_modes_y: 60,
+        tunnel_n_modes_phi: 20,
+        monitors_x: "0.25L, 15000; 0.75 L".into(),
+        ..Default::default()
+    };
     let t = Tunnel::new(p.clone()).unwrap();
     let xs: Vec<f64> = t.monitors().iter().map(|m| m.x).collect();
     assert_eq!(xs, vec![7500.0, 15000.0, 22500.0]);

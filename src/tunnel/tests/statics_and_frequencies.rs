@@ -2,8 +2,6 @@
 //! foundation (BOEF) under a uniform load, and the natural frequencies (Tables 5.5, 5.6),
 //! each against a result computed here from first principles.
 
-#![allow(clippy::field_reassign_with_default)]
-
 use nalgebra::{DMatrix, SymmetricEigen};
 use sft_tunnel::params::SUPPORT_SMEARED;
 use sft_tunnel::{Tunnel, TunnelParams};
@@ -133,9 +131,11 @@ fn static_heave_of_the_thesis_preset() {
 
 #[test]
 fn uniform_load_on_the_smeared_foundation_is_q_over_kf_away_from_the_ends() {
-    let mut p = TunnelParams::default();
-    p.tunnel_support_model = SUPPORT_SMEARED;
-    p.tunnel_n_modes_z = 40;
+    let p = TunnelParams {
+        tunnel_support_model: SUPPORT_SMEARED,
+        tunnel_n_modes_z: 40,
+        ..Default::default()
+    };
     let t = Tunnel::new(p).unwrap();
     let c = t.calculated();
     let l = 1000.0;

@@ -153,12 +153,10 @@ impl Station {
             }
         }
         // Exact symmetry.
-        for i in 0..3 {
-            for j in 0..i {
-                let s = 0.5 * (k[i][j] + k[j][i]);
-                k[i][j] = s;
-                k[j][i] = s;
-            }
+        for (i, j) in [(1, 0), (2, 0), (2, 1)] {
+            let s = 0.5 * (k[i][j] + k[j][i]);
+            k[i][j] = s;
+            k[j][i] = s;
         }
         self.k = k;
     }

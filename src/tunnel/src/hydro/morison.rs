@@ -199,10 +199,7 @@ impl Morison {
         let ry = sea.current + r * k.uy - vel[0];
         let rz = r * k.uz - vel[1];
         let m = self.c_d * (ry * ry + rz * rz).sqrt();
-        [
-            self.c_in * r * k.ay + m * ry,
-            self.c_in * r * k.az + m * rz,
-        ]
+        [self.c_in * r * k.ay + m * ry, self.c_in * r * k.az + m * rz]
     }
 
     /// The quadrature in words (a calculated parameter).
