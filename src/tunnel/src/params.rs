@@ -224,7 +224,7 @@ pub struct TunnelParams {
     pub cables_pretension: f64,
     /// `cables.first_group`, -: 0 = the first station (x = spacing) is inclined, 1 = vertical.
     pub cables_first_group: i32,
-    /// `cables.layout_json`, string: the layout for [`CABLES_JSON`] (schema in cables.rs).
+    /// `cables.layout_json`, string: the layout for [`CABLES_JSON`] (schema in cables/layout.rs).
     pub cables_layout_json: String,
 
     // ------------------------------------------------------------------ rail
