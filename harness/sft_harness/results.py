@@ -28,7 +28,7 @@ import os
 import re
 import traceback
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any, Callable, Iterator
 
 import numpy as np
 
@@ -136,17 +136,18 @@ class RunFolder:
         atomic_write(self.path / "error.txt", text)
         self.write_status("failed", stage=stage, error=str(exc), failed_at_s=t)
 
-    def write_results(self, outcome, summary: dict, plots: bool = True) -> None:
+    def write_results(self, outcome, summary: dict, plot: Callable[[Any, Path], Any] | None = None) -> None:
+        """The series, the profile, summary.json, and the plots drawn by `plot(outcome, folder)`
+        (sft_harness.plots.all_plots, passed in: the plots read these results, not the reverse)."""
         rec = outcome.recording
         labels = [cp.label for cp in outcome.plan.cars]
         if rec is not None and rec.n:
             self.write_timeseries(rec, labels)
         self.write_profile(outcome.final_tunnel, outcome.start_tunnel)
         atomic_write(self.path / "summary.json", _json(summary))
-        if plots and rec is not None and rec.n > 1:
-            from . import plots as plotting
+        if plot is not None and rec is not None and rec.n > 1:
             (self.path / "plots").mkdir(exist_ok=True)
-            plotting.all_plots(outcome, self.path / "plots")
+            plot(outcome, self.path / "plots")
         if not outcome.error:
             self.write_status("ok")
 

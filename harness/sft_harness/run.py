@@ -433,7 +433,8 @@ def run(source: str | Path | Config, out_dir: str | Path | None = None, *, progr
         with results.progress_bar(p.n_steps, p.h, show, cfg.run.name) as bar:
             outcome = execute(p, progress=bar)
         summary = evaluate.summarize(outcome)
-        folder.write_results(outcome, summary, plots=plots)
+        from . import plots as plotting  # the plots read the results: results.py does not import them
+        folder.write_results(outcome, summary, plot=plotting.all_plots if plots else None)
     except Exception as e:  # an unexpected failure still leaves its error in the folder
         folder.write_error(e, stage="co-simulation or results")
         raise

@@ -18,18 +18,9 @@ from typing import Any
 
 from . import ROOT
 from . import study as studymod
+from .report import NOT_IN_SUITE, SUITE, suite_studies  # noqa: F401 (the suite's order)
 
-#: The order of the suite (the thesis' order); shipped studies not listed run after them.
-SUITE = ["load_cases", "vehicle_models", "critical_speed", "inclination", "irregularity", "damping", "train",
-         "seeds", "oblique", "two_way", "full_length"]
-#: Shipped studies that are not part of the suite.
-NOT_IN_SUITE = {"smoke"}
 NAME = "all"
-
-
-def suite_studies() -> list[str]:
-    shipped = studymod.list_studies()
-    return [n for n in SUITE if n in shipped] + [n for n in shipped if n not in SUITE and n not in NOT_IN_SUITE]
 
 
 def run_suite(out: str | Path | None = None, *, reduced: bool = False, jobs: int | None = None,

@@ -8,7 +8,8 @@ with the thesis (each difference explained) and what it answers. The suite repor
 puts all sections and all comparison rows together.
 
 The load-case study (``section = "load_cases"``, the default) is built by
-:mod:`sft_harness.report` itself; the helpers every section shares (key figures of a
+:mod:`sft_harness.sections.load_cases`; the cases come from :mod:`sft_harness.cases`, the
+thesis' numbers from :mod:`sft_harness.thesis_claims`; the helpers every section shares (key figures of a
 case by path, channels, sweep / time / spectrum / envelope figures) are in
 :mod:`sft_harness.sections.common`, those the four studies beyond the thesis share (seeds,
 oblique, two_way, full_length) in :mod:`sft_harness.sections.beyond`.
@@ -43,7 +44,7 @@ class Context:
 
     folder: Path
     figdir: Path
-    cases: list[Any]              # sft_harness.report.CaseData, in the study's order
+    cases: list[Any]              # sft_harness.cases.CaseData, in the study's order
     study: Any                    # sft_harness.study.Study
     report: dict[str, Any]        # the study's [report] table
     t_from: float = 0.0           # steady state from (s)
@@ -72,10 +73,11 @@ class Section:
             self.figures.append((path, caption))
 
 
-def builder(name: str) -> Callable[[Context], Section] | None:
-    """The ``build`` function of a section, or None for the load-case report."""
+def builder(name: str) -> Callable[[Context], Section]:
+    """The ``build`` function of a section (``""``: the load-case section)."""
     if name in ("", "load_cases"):
-        return None
+        from . import load_cases
+        return load_cases.build
     if name not in MODULES:
         from ..config import nearest
         raise ValueError(f"[report] section = {name!r} is not a known section{nearest(name, list(MODULES))}"

@@ -30,6 +30,7 @@ from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
 
+from .. import figures
 from .. import study as studymod
 
 _CAR = re.compile(r"^car(?:\[(last|\d+)\])?$")
@@ -179,13 +180,11 @@ def fmt_value(axis: str | None, v: Any, names: dict[str, str] | None = None) -> 
 
 
 def plt():
-    from ..report import _plt
-    return _plt()
+    return figures.plt()
 
 
 def save(fig, path: Path) -> Path:
-    from ..report import _save
-    return _save(fig, path)
+    return figures.save(fig, path)
 
 
 def _grid(n: int, width: float, height: float, sharex: bool = False):
