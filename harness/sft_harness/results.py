@@ -32,7 +32,7 @@ from typing import Any, Callable, Iterator
 
 import numpy as np
 
-from . import ROOT
+from . import ROOT, result_types
 from .config import ConfigError, to_toml
 from .ports import PortContractError
 
@@ -144,7 +144,7 @@ class RunFolder:
         if rec is not None and rec.n:
             self.write_timeseries(rec, labels)
         self.write_profile(outcome.final_tunnel, outcome.start_tunnel)
-        atomic_write(self.path / "summary.json", _json(summary))
+        atomic_write(self.path / "summary.json", result_types.summary_text(summary))  # (format_version added)
         if plot is not None and rec is not None and rec.n > 1:
             (self.path / "plots").mkdir(exist_ok=True)
             plot(outcome, self.path / "plots")

@@ -812,7 +812,9 @@ def _write_study_json(out: Path, study: Study, records: dict, state: str, starte
         r = records.get(c.label, {"status": "pending"})
         cases.append({**c.to_dict(), "folder": str(Path("cases") / c.label),
                       **{k: v for k, v in r.items() if k not in ("label", "folder", "pid")}})
-    _atomic_json(out / "study.json", _clean_nans({
+    from .result_types import study_text  # the one writer of study.json (format_version added)
+    from .results import atomic_write
+    atomic_write(out / "study.json", study_text(_clean_nans({
         "name": study.name, "description": study.description,
         "definition": str(study.path) if study.path else None, "state": state, "started": started,
         "updated": _dt.datetime.now().isoformat(timespec="seconds"), "wall_s": wall, "jobs": jobs,
@@ -823,7 +825,7 @@ def _write_study_json(out: Path, study: Study, records: dict, state: str, starte
                    "failed": sum(1 for r in records.values() if r.get("status") == "failed"),
                    "skipped": sum(1 for r in records.values() if r.get("skipped")),
                    "pending": len(study.cases) - len(records)},
-        "cases": cases}))
+        "cases": cases})))
 
 
 def run_study(study: Study | str | Path, out: str | Path | None = None, *, jobs: int | None = None,
