@@ -8,6 +8,7 @@ current speed), not by its name (:func:`identify_lc`).
 
 from __future__ import annotations
 
+import json
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -16,11 +17,12 @@ from typing import Any, Mapping
 import numpy as np
 
 from . import study as studymod
+from .result_types import KeyFigures, RunSummary, StudyIndex, key_figures, read_study, read_summary
 from .thesis_claims import CLAIMS
 
 #: Table 6.1 with Table 5.8's regular waves: LC -> (wave height m, period s, current m/s);
 #: 0 is still water (the thesis preset).
-TABLE_6_1 = CLAIMS.load_cases()
+TABLE_6_1 = {int(k): tuple(v) for k, v in CLAIMS.value("load_cases.table_6_1").items()}
 
 
 def lc_name(lc: int | None) -> str:
@@ -40,16 +42,20 @@ def lc_name(lc: int | None) -> str:
 
 @dataclass
 class CaseData:
+    """One case of a study: its definition, state, key figures (typed, study.json), the
+    run's summary (typed, summary.json; None before it ran), its configuration, and what
+    the report derives (the Table 6.1 load case, the speed)."""
+
     label: str
     group: str
     values: dict[str, Any]
     status: str
     error: str | None
     folder: Path
-    figures: dict[str, Any]
-    row: dict[str, Any]
+    figures: KeyFigures
+    row: dict[str, Any]           # the study's flat summary row (sft_harness.study.summary_rows)
     config: dict[str, Any] = field(default_factory=dict)
-    summary: dict[str, Any] = field(default_factory=dict)
+    summary: RunSummary | None = None
     lc: int | None = None
     rigid: bool = False
     speed: float | None = None
@@ -68,19 +74,18 @@ class CaseData:
 
     @property
     def window(self) -> tuple[float, float] | None:
-        car = studymod.first_car(self.figures)
-        w = car.get("window_s")
+        car = self.figures.first_car()
+        w = car.window_s if car else None
         return (float(w[0]), float(w[1])) if w else None
 
     @property
     def car_label(self) -> str | None:
-        cars = self.figures.get("cars") or {}
-        return next(iter(cars), None)
+        return next(iter(self.figures.cars or {}), None)
 
     def series(self) -> dict[str, np.ndarray]:
         """Midspan monitor channels (w_y, w_z, phi, a_y, a_z) and the first car's body.*."""
         if self._series is None:
-            k = (self.figures.get("midspan") or {}).get("monitor")
+            k = self.figures.midspan.monitor if self.figures.midspan else None
             names = [f"tunnel:monitor[{k}].{q}" for q in ("w_y", "w_z", "phi", "a_y", "a_z")] if k else []
             car = self.car_label
             if car:
@@ -124,42 +129,67 @@ def identify_lc(cfg: Mapping[str, Any]) -> int | None:
     return None
 
 
-def load_cases(folder: Path) -> tuple[dict[str, Any], list[CaseData], studymod.Study]:
-    sj = studymod._read_json(folder / "study.json")
-    if not sj:
+def _summary(path: Path) -> RunSummary | None:
+    try:
+        return read_summary(path)
+    except (OSError, json.JSONDecodeError):  # not written (yet), or cut short: the case has no summary
+        return None
+
+
+def read_index(folder: Path) -> StudyIndex:
+    """A study folder's study.json (FormatError: of a newer major version, or damaged)."""
+    path = folder / "study.json"
+    if not path.exists():
         raise FileNotFoundError(f"{folder}: no study.json (run the study first: python -m sft_harness.study run ...)")
-    ss_from = float((sj.get("report") or {}).get("steady_state_from", 0.0))
-    cases = [studymod.Case(label=c["label"], base=c.get("base", ""), group=c.get("group", ""),
-                           values=c.get("values") or {}, sets=c.get("set") or {}, inline=c.get("config") or {},
-                           study=sj.get("name", "")) for c in sj["cases"]]
-    st = studymod.Study(name=sj.get("name", folder.name), description=sj.get("description", ""),
-                        path=Path(sj["definition"]) if sj.get("definition") else None, cases=cases,
-                        axes=[studymod.Axis(a["name"], a["values"], a.get("keys", [])) for a in sj.get("axes", [])],
-                        report=sj.get("report") or {})
-    records = {}
-    for c in sj["cases"]:
-        cf = folder / c.get("folder", f"cases/{c['label']}")
-        rec = {k: c.get(k) for k in ("status", "skipped", "error", "wall_s", "figures")}
-        if not rec.get("figures") and (cf / "summary.json").exists():
-            rec["figures"] = studymod.case_figures(cf, ss_from)
-        if rec.get("status") in (None, "pending") and studymod.finished_ok(cf):
-            rec["status"] = "ok"
-        records[c["label"]] = rec
+    return read_study(path)
+
+
+def _study(index: StudyIndex, folder: Path) -> studymod.Study:
+    """The study definition as the index recorded it."""
+    cases = [studymod.Case(label=c.label, base=c.base or "", group=c.group or "", values=c.values or {},
+                           sets=c.set or {}, inline=c.config or {}, study=index.name or "") for c in index.cases]
+    return studymod.Study(name=index.name or folder.name, description=index.description or "",
+                          path=Path(index.definition) if index.definition else None, cases=cases,
+                          axes=[studymod.Axis(a.name, a.values, a.keys or []) for a in index.axes],
+                          report=index.report or {})
+
+
+def load_cases(folder: Path) -> tuple[StudyIndex, list[CaseData], studymod.Study]:
+    """The study index, its cases as the report reads them, and the study definition."""
+    index = read_index(folder)
+    ss_from = float((index.report or {}).get("steady_state_from", 0.0))
+    st = _study(index, folder)
+    records, figures = {}, {}
+    for c in index.cases:
+        cf = folder / (c.folder or f"cases/{c.label}")
+        fig = c.figures
+        if not to_plain(fig) and (cf / "summary.json").exists():  # an index written before the case finished
+            fig = key_figures(studymod.case_figures(cf, ss_from), f"{cf}: key figures")
+        status = c.status
+        if status in (None, "pending") and studymod.finished_ok(cf):
+            status = "ok"
+        figures[c.label] = fig or KeyFigures()
+        records[c.label] = {"status": status, "skipped": c.skipped, "error": c.error, "wall_s": c.wall_s,
+                            "figures": to_plain(fig)}
     rows = {r["label"]: r for r in studymod.summary_rows(st, records)}
     out = []
-    for c in sj["cases"]:
-        cf = folder / c.get("folder", f"cases/{c['label']}")
-        rec = records[c["label"]]
+    for c in index.cases:
+        cf = folder / (c.folder or f"cases/{c.label}")
+        rec = records[c.label]
         cfg = _toml(cf / "config.toml")
-        cd = CaseData(label=c["label"], group=c.get("group", ""), values=c.get("values") or {},
-                      status=rec.get("status") or "pending", error=rec.get("error"), folder=cf,
-                      figures=rec.get("figures") or {}, row=rows[c["label"]], config=cfg,
-                      summary=studymod._read_json(cf / "summary.json") or {})
+        cd = CaseData(label=c.label, group=c.group or "", values=c.values or {}, status=rec["status"] or "pending",
+                      error=rec["error"], folder=cf, figures=figures[c.label], row=rows[c.label], config=cfg,
+                      summary=_summary(cf / "summary.json"))
         cd.lc = identify_lc(cfg)
         cd.rigid = (cfg.get("tunnel") or {}).get("fmu") == "rigid"
-        car = studymod.first_car(cd.figures)
-        cd.speed = abs(float(car["speed_m_s"])) if car.get("speed_m_s") is not None else (
-            abs(float(c["values"]["speed"])) if "speed" in (c.get("values") or {}) else None)
+        car = cd.figures.first_car()
+        cd.speed = abs(float(car.speed_m_s)) if car and car.speed_m_s is not None else (
+            abs(float(c.values["speed"])) if "speed" in (c.values or {}) else None)
         out.append(cd)
-    return sj, out, st
+    return index, out, st
 
+
+def to_plain(fig: KeyFigures | None) -> dict[str, Any]:
+    """Key figures as the plain dict the study's summary rows read (sft_harness.study.summary_rows)."""
+    from .result_types import to_obj
+    return to_obj(fig) if fig is not None else {}

@@ -78,6 +78,21 @@ def _cell_class(s: str) -> str:
     return ""
 
 
+#: A cell longer than this is an explanation: only its leading verdict is coloured
+_SHORT_CELL = 40
+_VERDICT = re.compile(r"^(?P<head>[^.:;]{1,60}?)(?P<rest>[.:;](\s.*)?)$", re.S)
+
+
+def _td(c: str) -> str:
+    """A table cell: a verdict cell coloured pass/fail; of a long explanation that opens with
+    its verdict ("agrees within ...: ...") only the verdict, not the paragraph."""
+    cls = _cell_class(c)
+    m = _VERDICT.match(c) if cls and len(c) > _SHORT_CELL else None
+    if m is None:
+        return f"<td{cls}>{_inline(c)}</td>"
+    return f'<td><span{cls}>{_inline(m.group("head"))}</span>{_inline(m.group("rest"))}</td>'
+
+
 def to_html(doc: Doc, title: str, folder: Path, embed: bool) -> str:
     def img(rel: str) -> str:
         if embed and (folder / rel).exists():
@@ -89,7 +104,7 @@ def to_html(doc: Doc, title: str, folder: Path, embed: bool) -> str:
         for b in d.blocks:
             if b[0] == "h":
                 level = min(6, b[1])
-                anchor = re.sub(r"[^a-z0-9]+", "-", b[2].lower()).strip("-")
+                anchor = heading_anchor(b[2])
                 out.append(f'<h{level} id="{anchor}">{_inline(b[2])}</h{level}>')
             elif b[0] == "p":
                 out.append(f"<p>{_inline(b[1])}</p>")
@@ -97,8 +112,7 @@ def to_html(doc: Doc, title: str, folder: Path, embed: bool) -> str:
                 out.append("<ul>" + "".join(f"<li>{_inline(x)}</li>" for x in b[1]) + "</ul>")
             elif b[0] == "table":
                 head = "".join(f"<th>{_inline(h)}</th>" for h in b[1])
-                body = "".join("<tr>" + "".join(f"<td{_cell_class(c)}>{_inline(c)}</td>" for c in r) + "</tr>"
-                               for r in b[2])
+                body = "".join("<tr>" + "".join(_td(c) for c in r) + "</tr>" for r in b[2])
                 out.append(f'<div class="tw"><table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table></div>')
             elif b[0] == "fig":
                 out.append(f'<figure><a href="{html.escape(b[1])}"><img src="{img(b[1])}" alt="{html.escape(b[2])}">'
@@ -111,12 +125,17 @@ def to_html(doc: Doc, title: str, folder: Path, embed: bool) -> str:
 padding:0 1em;line-height:1.45;color:#222}h1,h2,h3{line-height:1.2}h2{border-bottom:1px solid #ddd;padding-bottom:.2em;
 margin-top:2em}table{border-collapse:collapse;font-size:.82em;margin:.5em 0}th,td{border:1px solid #ccc;padding:.25em .45em;
 vertical-align:top}th{background:#f3f3f3}tr:nth-child(even) td{background:#fafafa}td.pass{color:#1a7f37;font-weight:600}
-td.fail{color:#b3261e;font-weight:600}.tw{overflow-x:auto}figure{margin:1em 0}figure img{max-width:100%;border:1px solid #eee}
+td.fail{color:#b3261e;font-weight:600}span.pass{color:#1a7f37;font-weight:600}span.fail{color:#b3261e;font-weight:600}.tw{overflow-x:auto}figure{margin:1em 0}figure img{max-width:100%;border:1px solid #eee}
 figcaption{font-size:.85em;color:#555}code{background:#f4f4f4;padding:0 .2em;border-radius:3px}details{margin:.4em 0}
 summary{cursor:pointer;font-weight:600}"""
     return (f"<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{html.escape(title)}</title>"
             f"<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"><style>{css}</style></head><body>\n"
             + "\n".join(render(doc)) + "\n</body></html>\n")
+
+
+def heading_anchor(text: str) -> str:
+    """The id of a heading in the HTML (and its link target: ``[text](#anchor)``)."""
+    return re.sub(r"[^a-z0-9]+", "-", text.lower()).strip("-")
 
 
 def rel(p: Path, folder: Path) -> str:

@@ -19,10 +19,13 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from . import sections
+from .sections import overview
 from . import study as studymod
 from .cases import CaseData, identify_lc, lc_name, load_cases  # noqa: F401 (the report's readers)
-from .render import Doc, rel as _rel, to_html, to_markdown
+from .render import Doc, heading_anchor, rel as _rel, to_html, to_markdown
+from .result_types import StudyIndex
 from .study import THESIS_SPERLING_FACTOR, _f
+from .thesis_claims import CLAIMS
 
 
 #: The order of the suite (the thesis' order); shipped studies not listed come after them.
@@ -43,16 +46,16 @@ def checks_table(cases: list[CaseData]) -> tuple[list[str], list[list[str]]]:
     for c in cases:
         if not c.ok:
             continue
-        for k, g in (c.figures.get("check_groups") or {}).items():
-            f = fams.setdefault(k, {"limit": g["limit"], "units": g["units"], "source": g.get("source", ""),
+        for k, g in (c.figures.check_groups or {}).items():
+            f = fams.setdefault(k, {"limit": g.limit, "units": g.units, "source": g.source or "",
                                     "n": 0, "passed": 0, "worst": None, "failing": []})
             f["n"] += 1
-            f["passed"] += int(g["passed"])
-            r = g.get("worst_ratio")
-            key = (not g["passed"], r if r is not None else -float(g["value"] or 0.0))
+            f["passed"] += int(g.passed)
+            r = g.worst_ratio
+            key = (not g.passed, r if r is not None else -float(g.value or 0.0))
             if f["worst"] is None or key > f["worst"][0]:
-                f["worst"] = (key, r, g["value"], c.label)
-            if not g["passed"]:
+                f["worst"] = (key, r, g.value, c.label)
+            if not g.passed:
                 f["failing"].append(c.label)
     rows = []
     for k, f in fams.items():
@@ -73,11 +76,11 @@ def section_names(rep: Mapping[str, Any]) -> list[str]:
     return [names] if isinstance(names, str) else list(names)
 
 
-def build_study_sections(folder: Path) -> tuple[dict[str, Any], list[CaseData], studymod.Study,
+def build_study_sections(folder: Path) -> tuple[StudyIndex, list[CaseData], studymod.Study,
                                                 list["sections.Section"], float]:
     """Read a study folder and build its sections (the load-case one and/or the study's own)."""
     sj, cases, st = load_cases(folder)
-    rep = sj.get("report") or {}
+    rep = sj.report or {}
     t_from = float(rep.get("steady_state_from", 0.0))
     ctx = sections.Context(folder=folder, figdir=folder / "figures", cases=cases, study=st, report=rep,
                            t_from=t_from)
@@ -99,7 +102,7 @@ def _section_blocks(doc: Doc, sec: "sections.Section", folder: Path, level: int 
     if sec.comparison:
         doc.h(level, "This project beside the thesis")
         doc.p("Every number of the thesis this study can check, with the difference and its reason. 'Section', 'Table'"
-              " and 'Fig.' refer to shared/thesis.txt; docs/*.md are this project's model documents.")
+              f" and 'Fig.' refer to {CLAIMS.citation()}; docs/*.md are this project's model documents.")
         doc.table(["quantity", "thesis", "this project", "difference", "explanation"], sec.comparison)
     for title, header, rows in sec.tables:
         doc.h(level + 1, title)
@@ -110,6 +113,19 @@ def _section_blocks(doc: Doc, sec: "sections.Section", folder: Path, level: int 
             doc.fig(_rel(p, folder), cap)
 
 
+def _summary_blocks(doc: Doc, secs: list["sections.Section"], link) -> None:
+    """The one-screen summary table that opens a report (sections/overview.py)."""
+    rows = overview.rows(secs, link)
+    if rows:
+        doc.h(2, "Summary")
+        doc.table(overview.HEADER, rows)
+
+
+def _first_heading(sec: "sections.Section") -> str:
+    """The heading a single section's part of a study report starts with (_section_blocks)."""
+    return "Answers" if sec.answers else "This project beside the thesis" if sec.comparison else "Figures"
+
+
 def write_report(folder: str | Path, embed: bool = False) -> dict[str, Path]:
     """Write report.md, report.html and figures/*.png for a study folder."""
     folder = Path(folder)
@@ -118,10 +134,11 @@ def write_report(folder: str | Path, embed: bool = False) -> dict[str, Path]:
     n_ok = sum(c.ok for c in cases)
     failed = [c for c in cases if c.status == "failed"]
     doc.h(1, f"Study report: {st.name}")
+    _summary_blocks(doc, secs, lambda s: "#" + heading_anchor(s.title if len(secs) > 1 else _first_heading(s)))
     doc.p(st.description)
     doc.p(f"{len(cases)} cases, {n_ok} finished, {len(failed)} failed, {len(cases) - n_ok - len(failed)} not run"
-          f" (study state: {sj.get('state')}; last invocation {sj.get('updated')}, {_f(sj.get('wall_s'), '.1f')} s wall"
-          f" with {sj.get('jobs')} worker(s)). Study definition: `{sj.get('definition')}`. Each case's results folder is"
+          f" (study state: {sj.state}; last invocation {sj.updated}, {_f(sj.wall_s, '.1f')} s wall"
+          f" with {sj.jobs} worker(s)). Study definition: `{sj.definition}`. Each case's results folder is"
           " `cases/<case>/` (config.toml, summary.json, timeseries.csv/.mat, profile.csv, plots/). The key figures are in"
           " `study.json` and `study.md`.")
     doc.p(f"Conventions: heave and sway are the tunnel's total displacements at the midspan monitor, from the"
@@ -323,13 +340,14 @@ def write_suite_report(root: str | Path, folders: list[Path] | None = None, embe
         except Exception as e:  # a damaged or unfinished study: say so, report the rest
             failures.append(f"`{f.name}`: {type(e).__name__}: {e}")
             continue
-        name = sj.get("name", f.name).removesuffix("-reduced")
+        name = (sj.name or f.name).removesuffix("-reduced")
         built.append((name, cases, secs))
         n_ok = sum(c.ok for c in cases)
         overview.append([f"[{st.name}]({_rel(f / 'report.html', root)})", st.description, f"{n_ok}/{len(cases)}",
-                         _f(sj.get("wall_s"), ".0f"), sj.get("state", "-")])
+                         _f(sj.wall_s, ".0f"), sj.state or "-"])
     doc = Doc()
     doc.h(1, "The thesis' studies: the whole report")
+    _summary_blocks(doc, [s for _, _, secs in built for s in secs], lambda s: "#" + heading_anchor(s.title))
     doc.p("Every study of the thesis' Chapters 6 and 7 and the studies beyond it, run through the harness on the two"
           " FMUs; each study's own report (with every case's plots) is linked in the table. Conventions as in the"
           f" study reports: Sperling indices on Sperling's scale (cm/s²), the thesis' m/s² values"
@@ -347,7 +365,7 @@ def write_suite_report(root: str | Path, folders: list[Path] | None = None, embe
     msec = modelsec.build(all_cases)
     doc.h(2, "This project beside the thesis")
     doc.p("Every number of the thesis the studies check, with the difference and its reason. 'Section', 'Table' and"
-          " 'Fig.' refer to shared/thesis.txt; docs/*.md are this project's model documents.")
+          f" 'Fig.' refer to {CLAIMS.citation()}; docs/*.md are this project's model documents.")
     rows = [["model", *r] for r in msec.comparison]
     for name, _, secs in built:
         rows += [[name, *r] for s in secs for r in s.comparison]

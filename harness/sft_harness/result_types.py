@@ -472,15 +472,27 @@ def to_obj(value: Any) -> Any:
     return value
 
 
-def get(obj: Record | None, key: str) -> Any:
+def get(obj: Record | dict | None, key: str) -> Any:
     """A value by its key in the file (``"static.heave_midspan"``, or a newer minor
-    version's key), None where there is none."""
+    version's key; a plain dict's key), None where there is none."""
     if obj is None:
         return None
+    if isinstance(obj, dict):
+        return obj.get(key)
     for f in _fields(obj):
         if f.metadata.get("key", f.name) == key:
             return getattr(obj, f.name)
     return obj.extra.get(key)
+
+
+def has(obj: Record | None, key: str) -> bool:
+    """Whether the file had the key (a null value counts; a key left out does not)."""
+    if obj is None:
+        return False
+    for f in _fields(obj):
+        if f.metadata.get("key", f.name) == key:
+            return f.name not in obj.absent
+    return key in obj.extra
 
 
 def from_obj(cls: type, data: Any, where: str = "") -> Any:

@@ -73,10 +73,6 @@ class Claims:
         """The thesis as the report cites it."""
         return f'the thesis ("{self.title}", {self.kind})'
 
-    def load_cases(self) -> dict[int, tuple[float, float, float]]:
-        """Table 6.1: load case -> (wave height m, period s, current m/s); 0 is still water."""
-        return {int(k): tuple(v) for k, v in self.value("load_cases.table_6_1").items()}
-
 
 def _claim(key: str, d: Any, source: str) -> Claim:
     if not isinstance(d, dict) or "value" not in d:

@@ -97,7 +97,7 @@ def reduced(tmp_path_factory):
     st = study.reduced(study.load_study("critical_speed"))
     res = study.run_study(st, out, jobs=2, progress=False, log=lambda m: None)
     sj, cases, st2 = report.load_cases(out)
-    ctx = sections.Context(folder=out, figdir=out / "figures", cases=cases, study=st2, report=sj.get("report") or {})
+    ctx = sections.Context(folder=out, figdir=out / "figures", cases=cases, study=st2, report=sj.report or {})
     return out, res, cases, cs.build(ctx)
 
 

@@ -18,9 +18,11 @@ oblique, two_way, full_length) in :mod:`sft_harness.sections.beyond`.
 from __future__ import annotations
 
 import importlib
-from dataclasses import dataclass, field
-from pathlib import Path
-from typing import Any, Callable
+from typing import Callable
+
+from .base import Context, Section
+
+__all__ = ["Context", "Section", "MODULES", "builder"]
 
 #: section name -> module under sft_harness.sections (imported when a report needs it)
 MODULES = {
@@ -38,46 +40,10 @@ MODULES = {
 }
 
 
-@dataclass
-class Context:
-    """What a section builder gets: the study folder, where to put figures, the cases."""
-
-    folder: Path
-    figdir: Path
-    cases: list[Any]              # sft_harness.cases.CaseData, in the study's order
-    study: Any                    # sft_harness.study.Study
-    report: dict[str, Any]        # the study's [report] table
-    t_from: float = 0.0           # steady state from (s)
-
-    @property
-    def ok(self) -> list[Any]:
-        return [c for c in self.cases if c.ok]
-
-
-@dataclass
-class Section:
-    """A study's part of the report."""
-
-    title: str
-    intro: str = ""
-    figures: list[tuple[Path, str]] = field(default_factory=list)        # (PNG, caption)
-    tables: list[tuple[str, list[str], list[list[str]]]] = field(default_factory=list)  # (title, header, rows)
-    #: rows of the comparison with the thesis: [quantity, thesis, this project, difference, explanation]
-    comparison: list[list[str]] = field(default_factory=list)
-    answers: list[str] = field(default_factory=list)                      # paragraphs
-    #: key numbers by name, for the suite report's answers (JSON-able)
-    findings: dict[str, Any] = field(default_factory=dict)
-
-    def figure(self, path: Path | None, caption: str) -> None:
-        if path is not None:
-            self.figures.append((path, caption))
-
-
 def builder(name: str) -> Callable[[Context], Section]:
     """The ``build`` function of a section (``""``: the load-case section)."""
     if name in ("", "load_cases"):
-        from . import load_cases
-        return load_cases.build
+        return importlib.import_module(f"{__name__}.load_cases").build
     if name not in MODULES:
         from ..config import nearest
         raise ValueError(f"[report] section = {name!r} is not a known section{nearest(name, list(MODULES))}"

@@ -27,7 +27,7 @@ Each study has its own section module:
 
 Every number comes from the runs (the key figures of :func:`sft_harness.study.case_figures`,
 the recorded channels, the calculated parameters in summary.json); the thesis' numbers
-are quoted from shared/thesis.txt with where they stand. This module holds what more than
+are quoted from the thesis (thesis_claims.toml) with where they stand. This module holds what more than
 one of the four sections needs: the thesis' numbers they compare with, and readers of a
 case's parameters, calculated parameters, cars and midspan motion.
 """
@@ -40,20 +40,22 @@ from typing import Any, Iterable
 
 import numpy as np
 
-from . import Context
+from .base import Context
 from . import common as cm
 # the case readers every section shares, under the names these studies use
 from .common import car_speed, tunnel_length  # noqa: F401 (re-exported)
 from .common import tunnel_calculated as calc
+from .. import result_types as rt
 from .. import study as studymod
+from ..thesis_claims import CLAIMS
 
 #: The thesis' Sperling indices are in m/s², this factor below Sperling's cm/s² scale
 F = studymod.THESIS_SPERLING_FACTOR
 #: thesis Section 8.1: heave oscillates +- 0.05 m about the static heave, sway within +- 0.1 m
-THESIS_HEAVE_OSC = 0.05
-THESIS_SWAY_OSC = 0.10
+THESIS_HEAVE_OSC = CLAIMS.value("load_cases.heave_oscillation")
+THESIS_SWAY_OSC = CLAIMS.value("load_cases.sway_oscillation")
 #: Table 6.4, single train car (thesis units, m/s^2): ride quality, ride comfort
-TABLE_6_4_SINGLE = (0.7436, 0.6780)
+TABLE_6_4_SINGLE = tuple(CLAIMS.value("train.table_6_4")["single train car"])
 
 
 # --------------------------------------------------------------------------------------
@@ -122,7 +124,7 @@ def steady_from(ctx: Context, c) -> float:
 
 def min_tension(c) -> float | None:
     """The smallest cable tension of the run (N)."""
-    return cm._num((c.figures.get("tunnel") or {}).get("cable_min_tension_N"))
+    return cm._num(c.figures.tunnel.cable_min_tension_N if c.figures.tunnel else None)
 
 
 def midspan_amplitudes(c, t0: float) -> dict[str, float | None]:
@@ -150,7 +152,7 @@ def car_labels(c, train: str | None = None) -> list[str]:
 
 def car_value(c, label: str, key: str) -> float | None:
     """One comfort figure of one car."""
-    return cm._num(((c.figures.get("cars") or {}).get(label) or {}).get(key))
+    return cm._num(rt.get((c.figures.cars or {}).get(label), key))
 
 
 def worst_car(c, key: str, train: str | None = None) -> float | None:

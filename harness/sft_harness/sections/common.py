@@ -31,6 +31,7 @@ from typing import Any, Callable, Iterable, Sequence
 import numpy as np
 
 from .. import figures
+from .. import result_types as rt
 from .. import study as studymod
 
 _CAR = re.compile(r"^car(?:\[(last|\d+)\])?$")
@@ -42,7 +43,7 @@ _CAR = re.compile(r"^car(?:\[(last|\d+)\])?$")
 
 
 def car_labels(c) -> list[str]:
-    return list((c.figures.get("cars") or {}).keys())
+    return list((c.figures.cars or {}).keys())
 
 
 def _car_label(c, sel: str | None) -> str | None:
@@ -60,24 +61,30 @@ def _car_label(c, sel: str | None) -> str | None:
 def value(c, path: str) -> float | None:
     """A key figure of a case by path (module docstring); None where it has none."""
     head, _, rest = path.partition(".")
-    fig = c.figures or {}
+    fig = c.figures
     m = _CAR.match(head)
     if m:  # the car's key figures, else its calculated parameters
         label = _car_label(c, m.group(1))
-        d = (fig.get("cars") or {}).get(label) or {}
-        if rest in d:
-            return _num(d.get(rest))
-        calc = (((c.summary or {}).get("cars") or {}).get(label) or {}).get("calculated") or {}
-        return _num(calc.get(rest))
+        d = (fig.cars or {}).get(label)
+        if rt.has(d, rest):
+            return _num(rt.get(d, rest))
+        return _num(_calculated(c, label).get(rest))
     if head == "tunnel":  # the tunnel's key figures, else its calculated parameters
-        d = fig.get("tunnel") or {}
-        if d.get(rest) is not None:
-            return _num(d.get(rest))
-        return _num((((c.summary or {}).get("tunnel") or {}).get("calculated") or {}).get(rest))
+        x = rt.get(fig.tunnel, rest)
+        if x is not None:
+            return _num(x)
+        return _num(_calculated(c, tunnel=True).get(rest))
     if head in ("midspan", "profile"):
         q, _, stat = rest.partition(".")
-        return _num(((fig.get(head) or {}).get(q) or {}).get(stat))
+        return _num(rt.get(rt.get(rt.get(fig, head), q), stat))
     raise KeyError(f"key figure {path!r}: starts with midspan, profile, car, car[i], car[last] or tunnel")
+
+
+def _calculated(c, car: str | None = None, tunnel: bool = False) -> rt.CalculatedParameters:
+    """The calculated parameters of the tunnel or of the car labelled `car` (summary.json)."""
+    s = c.summary
+    part = None if s is None else s.tunnel if tunnel else (s.cars or {}).get(car)
+    return (part.calculated if part is not None else None) or rt.CalculatedParameters()
 
 
 def _num(x: Any) -> float | None:
@@ -94,7 +101,7 @@ def column(c, name: str) -> str | None:
     if ":" in head:
         return name
     if head == "midspan":
-        k = (c.figures.get("midspan") or {}).get("monitor")
+        k = c.figures.midspan.monitor if c.figures.midspan else None
         return f"tunnel:monitor[{k}].{rest}" if k else None
     m = _CAR.match(head)
     if m:
@@ -121,8 +128,14 @@ def channel(c, name: str) -> tuple[np.ndarray, np.ndarray] | None:
 def window(c, car: str = "car") -> tuple[float, float] | None:
     """A car's crossing window (s)."""
     label = _car_label(c, _CAR.match(car).group(1) if _CAR.match(car) else None)
-    w = ((c.figures.get("cars") or {}).get(label) or {}).get("window_s")
+    w = rt.get((c.figures.cars or {}).get(label), "window_s")
     return (float(w[0]), float(w[1])) if w else None
+
+
+def monitors_x(c) -> dict[str, float]:
+    """The tunnel's monitors: number (as a string) -> x (m), from summary.json."""
+    t = c.summary.tunnel if c.summary is not None else None
+    return (t.monitors_x_m if t is not None else None) or {}
 
 
 def profile(c) -> dict[str, np.ndarray]:
@@ -446,8 +459,8 @@ def key_table(cases: Iterable, columns: Sequence[tuple[str, str, str, float]],
 def car_speed(c) -> float | None:
     """The first car's speed (m/s, unsigned): the recorded one, else the study's `speed`
     axis (the first entry where the axis gives one speed per train)."""
-    car = next(iter((c.figures.get("cars") or {}).values()), {})
-    v = car.get("speed_m_s")
+    car = c.figures.first_car()
+    v = car.speed_m_s if car else None
     if v is None:
         v = c.values.get("speed")
         v = v[0] if isinstance(v, list) else v
@@ -456,7 +469,7 @@ def car_speed(c) -> float | None:
 
 def n_cars(c) -> int:
     """The number of cars that ran (the recorded cars, else the study's `train` axis)."""
-    return len(c.figures.get("cars") or {}) or int(c.values.get("train") or 1)
+    return len(c.figures.cars or {}) or int(c.values.get("train") or 1)
 
 
 def tunnel_length(c) -> float:
@@ -468,14 +481,14 @@ def tunnel_length(c) -> float:
 def first_car_calculated(c, name: str) -> float | None:
     """A calculated parameter of the case's first car (summary.json), e.g. static_wheel_load.
     Unlike ``value(c, "car.<name>")`` this never reads the car's key figures."""
-    car = next(iter((c.summary.get("cars") or {}).values()), {})
-    return _num((car.get("calculated") or {}).get(name))
+    first = next(iter(c.summary.cars), None) if c.summary is not None else None
+    return _num(_calculated(c, first).get(name)) if first else None
 
 
 def tunnel_calculated(c, name: str) -> float | None:
     """A calculated parameter of the tunnel (summary.json), e.g. section.EI. Unlike
     ``value(c, "tunnel.<name>")`` this never reads the tunnel's key figures."""
-    return _num((((c.summary.get("tunnel") or {}).get("calculated")) or {}).get(name))
+    return _num(_calculated(c, tunnel=True).get(name))
 
 
 def percent(x: float | None, fmt: str = "+.2f") -> str:

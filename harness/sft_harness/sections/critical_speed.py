@@ -34,12 +34,16 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from . import Context, Section
+from .base import Context, Section
 from . import common as cm
+from ..result_types import Midspan
+from ..thesis_claims import CLAIMS
 
-#: The thesis' numbers of Section 6.2 (shared/thesis.txt).
-THESIS = {"v_cr": 300.0, "graff_above": 0.30, "design_speeds": (50.0, 100.0), "sato_Kv_max": 0.05,
-          "spacing_fig65": 100.0}
+#: The thesis' numbers of Section 6.2 (thesis_claims.toml).
+THESIS = {"v_cr": CLAIMS.value("critical_speed.v_cr"), "graff_above": CLAIMS.value("critical_speed.graff_above"),
+          "design_speeds": tuple(CLAIMS.value("critical_speed.design_speeds")),
+          "sato_Kv_max": CLAIMS.value("critical_speed.sato_Kv_max"),
+          "spacing_fig65": CLAIMS.value("critical_speed.spacing_fig65")}
 #: The model's defaults where a case's configuration does not set them (SftTunnel.xml start values).
 DEFAULTS = {"support": "BOES", "n_modes_z": 10, "damping_ratio": 0.02, "spacing": 50.0}
 MAIN = ("BOES", 1000.0, 50.0, 10, 0.02)
@@ -255,7 +259,7 @@ def closed_forms(c) -> dict[str, Any]:
 
 
 def _monitor_near(c, x: float) -> int | None:
-    xs = (c.summary.get("tunnel") or {}).get("monitors_x_m") or {}
+    xs = cm.monitors_x(c)
     if not xs:
         return None
     k = min(xs, key=lambda i: abs(float(xs[i]) - x))
@@ -310,7 +314,7 @@ def derived(c) -> dict[str, Any]:
         t, y = chr_
         d = np.abs(y - y[0])
         i = int(np.argmax(d))
-        xs = (c.summary.get("tunnel") or {}).get("monitors_x_m") or {}
+        xs = cm.monitors_x(c)
         cache["right"] = {"monitor": k, "x": float(xs.get(str(k), math.nan)), "max": float(d[i]), "t": float(t[i]),
                           "after_exit": None if te is None else bool(t[i] > te), "t_end": float(t[-1])}
     return cache
@@ -321,14 +325,12 @@ def view(c, sel: str | None = None, **values):
     as key figures (midspan.w_z_after_exit.dynamic_max_abs; midspan.w_z_right.dynamic_max_abs,
     the 0.9 L monitor); with `sel` (a key-figure path) its value also as midspan.sel.value."""
     d = derived(c)
-    fig = dict(c.figures)
-    mid = dict(fig.get("midspan") or {})
-    mid["w_z_after_exit"] = {"dynamic_max_abs": d.get("mid_after_exit")}
-    mid["w_z_right"] = {"dynamic_max_abs": d["right"].get("max")}
-    fig["midspan"] = mid
+    mid = c.figures.midspan or Midspan()
+    extra = {**mid.extra, "w_z_after_exit": {"dynamic_max_abs": d.get("mid_after_exit")},
+             "w_z_right": {"dynamic_max_abs": d["right"].get("max")}}
+    fig = dataclasses.replace(c.figures, midspan=dataclasses.replace(mid, extra=extra))
     if sel is not None:
-        v = dataclasses.replace(c, figures=fig)
-        mid["sel"] = {"value": cm.value(v, sel)}
+        extra["sel"] = {"value": cm.value(dataclasses.replace(c, figures=fig), sel)}
     return dataclasses.replace(c, values={**c.values, **values}, figures=fig)
 
 

@@ -7,12 +7,13 @@ both forcing at 1 Hz), the other suspension at Table 5.10's damping.
 
 from __future__ import annotations
 
-from . import Context, Section
+from .base import Context, Section
 from . import common
 from ..study import THESIS_SPERLING_FACTOR
+from ..thesis_claims import CLAIMS
 
 POSITIONS = (("centre", "carbody centre"), ("front", "above the front bogie"), ("rear", "above the rear bogie"))
-THESIS_DROP_10X = 0.5   # "an increase of 10 times the damping from 0.05 to 0.5 generates a reduction ... of around 50%"
+THESIS_DROP_10X = CLAIMS.value("damping.drop_10x")  # "... 10 times the damping ... a reduction of around 50%"
 
 
 def _sel(cases, group, run):
@@ -125,7 +126,7 @@ def _compare(cases, runs):
             d = prim[2]
             rows.append([f"ride quality for ζs1 0.05 -> 0.5, {run:g} m/s", "'a regular reduction ... not a substantial"
                          " decrease' (Section 6.7)", f"{d * 100:+.0f} % change (centre; positive = lower index)",
-                         "agrees" if abs(d) < 0.25 else "differs",
+                         "agrees" if CLAIMS["damping.primary_change"].agrees(d) else "differs",
                          "the bogie's mass and the soft secondary suspension isolate the carbody from the primary"
                          " damping at 1 Hz forcing, far below the bogie modes (6.6-6.9 Hz)."])
         sec_ = _sel(cases, "secondary", run)

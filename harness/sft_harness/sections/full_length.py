@@ -14,14 +14,16 @@ from typing import Any
 
 import numpy as np
 
-from . import Context, Section
+from .base import Context, Section
 from . import common as cm
 from .. import study as studymod
+from ..thesis_claims import CLAIMS
 from .beyond import (F, TABLE_6_4_SINGLE, THESIS_HEAVE_OSC, THESIS_SWAY_OSC, calc, car_labels, midspan_amplitudes,
                      min_tension, params, steady_from, tunnel_length, wet_mass, with_values, worst_car)
 
 #: Table 5.5: first wet sway and heave frequencies of the 1 km tunnel (Hz)
-TABLE_5_5_F1 = {"sway": 0.292, "heave": 0.427}
+TABLE_5_5_F1 = {"sway": CLAIMS.value("model.table_5_5_sway_wet")[0],
+                "heave": CLAIMS.value("model.table_5_5_heave_wet")[0]}
 
 Row = dict[str, Any]
 
@@ -66,10 +68,10 @@ def full_length_rows(ctx: Context) -> list[Row]:
         L = tunnel_length(c)
         d: Row = {"case": c, "L": L, "modes": int(p.get("tunnel.n_modes_y", 10)),
                   "cars": len(car_labels(c)), "wall": walls.get(c.label),
-                  "sim_wall": cm._num(c.figures.get("sim_wall_s")),
-                  "duration": cm._num(c.figures.get("duration_s")),
-                  "realtime": cm._num(c.figures.get("realtime_ratio")),
-                  "linalg": ((c.summary.get("tunnel") or {}).get("calculated") or {}).get("solver.linear_algebra_used"),
+                  "sim_wall": cm._num(c.figures.sim_wall_s),
+                  "duration": cm._num(c.figures.duration_s),
+                  "realtime": cm._num(c.figures.realtime_ratio),
+                  "linalg": cm._calculated(c, tunnel=True).get("solver.linear_algebra_used"),
                   "variant": c.group == "variant"}
         for f in ("sway", "heave"):
             d[f"f1_{f}"] = calc(c, f"{f}.frequency_wet[1]")

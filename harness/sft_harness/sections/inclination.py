@@ -10,11 +10,12 @@ soft sideways and stiff vertically.
 
 from __future__ import annotations
 
-from . import Context, Section
+from .base import Context, Section
 from . import common
+from ..thesis_claims import CLAIMS
 
-THESIS_DROP_15_30 = 0.75          # "decreases dramatically, about 75%, from 15 to 30 degrees"
-THESIS_K_45_60 = (6.57e7, 6.97e7)  # N/m, "from 6.57e7 to 6.97e7" (Fig. 5.3)
+THESIS_DROP_15_30 = CLAIMS.value("inclination.drop_15_30")      # "about 75%, from 15 to 30 degrees"
+THESIS_K_45_60 = tuple(CLAIMS.value("inclination.k_45_60"))    # N/m, "from 6.57e7 to 6.97e7" (Fig. 5.3)
 
 
 def _by(cases, lc):
@@ -23,8 +24,8 @@ def _by(cases, lc):
 
 def _sway(c) -> float | None:
     """The largest steady-state sway at midspan (Fig. 6.8's 'steady-state maximum')."""
-    m = (c.figures.get("midspan") or {}).get("w_y") or {}
-    lo, hi = m.get("steady_min"), m.get("steady_max")
+    m = c.figures.midspan.w_y if c.figures.midspan else None
+    lo, hi = (m.steady_min, m.steady_max) if m is not None else (None, None)
     return None if lo is None else max(abs(lo), abs(hi))
 
 
@@ -97,7 +98,7 @@ def _compare(cases, group_spacing: float):
             findings["sway_45_60_change"] = r
             rows.append(["midspan sway at 45° and 60°", "'almost exactly superimposed' (Section 6.3)",
                          f"LC{lc}: {_sway(by[45.0]):.4f} and {_sway(by[60.0]):.4f} m ({r * 100:+.1f} %)",
-                         "agrees" if abs(r) < 0.1 else "differs",
+                         "agrees" if CLAIMS["inclination.sway_45_60"].agrees(r) else "differs",
                          "the first sway mode is well above the wave frequencies at both inclinations, so the sway is"
                          " quasi-static and set by a stiffness that changes little."])
             rows.append(["horizontal stiffness of an inclined group, 45° -> 60°", "6.57e7 -> 6.97e7 N/m (+6 %, Fig. 5.3)",
@@ -120,7 +121,7 @@ def _compare(cases, group_spacing: float):
                          " (Section 6.3, Fig. 6.7b)",
                          f"LC{lc} heave oscillation ± {min(hs.values()):.4f} - {max(hs.values()):.4f} m (x {ratio:.2f}"
                          f" from 15° to 60°); static heave {min(st.values()):.3f} - {max(st.values()):.3f} m",
-                         "agrees" if ratio < 1.3 else "differs",
+                         "agrees" if CLAIMS["inclination.vertical_response"].agrees(ratio) else "differs",
                          "the inclined cables' vertical stiffness goes as cos³ α and half the stations are inclined, so"
                          " steeper-laid (larger α) cables carry less of the residual buoyancy: the static heave and the"
                          " first heave frequency follow (table above). With the thesis' alternating vertical and inclined"

@@ -10,11 +10,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import Context, Section
+from .base import Context, Section
 from . import common
 from ..study import THESIS_SPERLING_FACTOR
+from ..thesis_claims import CLAIMS
 
-TABLE_6_2 = (0.007, 100.0)
+TABLE_6_2 = tuple(CLAIMS.value("model.table_6_2"))
 W_COMFORT_LIMIT, W_QUALITY_LIMIT = 2.5, 3.0
 
 

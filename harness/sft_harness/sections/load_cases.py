@@ -16,8 +16,9 @@ from typing import Any
 
 import numpy as np
 
-from . import Context, Section
+from .base import Context, Section
 from .. import figures
+from .. import result_types as rt
 from .. import study as studymod
 from ..cases import CaseData, lc_name
 from ..comfort import en12299_class, sperling_class
@@ -91,7 +92,7 @@ def _sea_columns(cases: list[CaseData]) -> list[tuple[str, list[CaseData]]]:
 
 def _tunnel_cases(cases: list[CaseData]) -> list[CaseData]:
     return [c for c in cases if c.ok and not c.rigid and c.group != "variant"
-            and (c.figures.get("midspan") or {}).get("monitor")]
+            and c.figures.midspan and c.figures.midspan.monitor]
 
 
 def fig_midspan(cases: list[CaseData], q: str, path: Path, panel_axis: str | None) -> Path | None:
@@ -121,8 +122,8 @@ def fig_midspan(cases: list[CaseData], q: str, path: Path, panel_axis: str | Non
                     ax.axvspan(*c.window, color="0.9", zorder=0, label=f"car on the tunnel ({c.speed:g} m/s)")
                     shaded = True
             if q == "w_z":
-                static = next((c.figures.get("tunnel", {}).get("static.heave_midspan") for c in members
-                               if c.figures.get("tunnel", {}).get("static.heave_midspan")), None)
+                static = next((c.figures.tunnel.static_heave_midspan for c in members
+                               if c.figures.tunnel and c.figures.tunnel.static_heave_midspan), None)
                 if static:
                     ax.axhline(static, color="0.3", lw=0.7, ls=":", label=f"static heave {static:.3f} m")
                 ax.axhspan(THESIS["static_heave"] - THESIS["heave_osc"], THESIS["static_heave"] + THESIS["heave_osc"],
@@ -156,8 +157,8 @@ def _freq_marks(ax, cases: list[CaseData], vertical: bool) -> None:
             ax.axvline(1.0 / c.waves[1], color="0.4", lw=0.7, ls=":")
             ax.text(1.0 / c.waves[1], 0.98, f" wave 1/{c.waves[1]:g} s", rotation=90, va="top", ha="right",
                     fontsize=6.5, transform=ax.get_xaxis_transform(), color="0.3")
-    t = next((c.figures.get("tunnel") for c in cases if c.figures.get("tunnel")), {}) or {}
-    f1 = t.get("heave.frequency_wet[1]" if vertical else "sway.frequency_wet[1]")
+    t = next((c.figures.tunnel for c in cases if c.figures.tunnel), None)
+    f1 = rt.get(t, "heave.frequency_wet[1]" if vertical else "sway.frequency_wet[1]")
     if f1:
         ax.axvline(f1, color="C3", lw=0.8, ls="--")
         ax.text(f1, 0.98, f" 1st {'heave' if vertical else 'sway'} mode {f1:.3f} Hz"
@@ -356,12 +357,13 @@ def fig_ranges(cases: list[CaseData], path: Path) -> Path | None:
                 c = next((c for c in cc if c.lc == lc and c.speed == v), None)
                 if c is None:
                     continue
-                m = (c.figures.get("midspan") or {}).get(q) or {}
+                m = rt.get(c.figures.midspan, q)
                 xpos = i + (j - (len(speeds) - 1) / 2) * 0.25
-                ax.plot([xpos, xpos], [m["min"], m["max"]], color=f"C{j}", lw=5, solid_capstyle="butt",
+                ax.plot([xpos, xpos], [m.min, m.max], color=f"C{j}", lw=5, solid_capstyle="butt",
                         label=f"min to max over the record, {v:g} m/s" if i == 0 else None)
         if q == "w_z":
-            ax.axhspan(0.21, 0.31, color="C1", alpha=0.12, label="thesis: 0.26 ± 0.05 m (Section 8.1)")
+            ax.axhspan(THESIS["static_heave"] - THESIS["heave_osc"], THESIS["static_heave"] + THESIS["heave_osc"],
+                       color="C1", alpha=0.12, label="thesis: 0.26 ± 0.05 m (Section 8.1)")
             ax.axhline(THESIS["static_heave"], color="C1", lw=0.8, ls="--")
             ax.axhspan(*THESIS["heave_range"], color="0.5", alpha=0.06, label="thesis: 0.1 - 0.3 m (Section 7.2)")
         else:
@@ -406,7 +408,8 @@ def _before_after(c: CaseData) -> tuple[float | None, float | None]:
     if "w_z" not in s or not c.window:
         return None, None
     t, w = s["t"], s["w_z"] - s["w_z"][0]
-    t_from = float(c.figures.get("midspan", {}).get("steady_state_from_s", 0.0))
+    mid = c.figures.midspan
+    t_from = float(mid.steady_state_from_s if mid is not None and rt.has(mid, "steady_state_from_s") else 0.0)
     before = (t >= t_from) & (t < c.window[0])
     during = (t >= c.window[0]) & (t < c.window[1] + 2.0)
     return (float(np.max(np.abs(w[before]))) if before.any() else None,
@@ -440,8 +443,8 @@ def _static_heave_rows(main: list[CaseData]) -> list[list[str]]:
     """The static heave against Section 8.1's 0.26 m."""
     rows: list[list[str]] = []
     if main:
-        sh = next((c.figures["tunnel"].get("static.heave_midspan") for c in main if c.figures.get("tunnel")), None)
-        shmax = next((c.figures["tunnel"].get("static.heave_max") for c in main if c.figures.get("tunnel")), None)
+        sh = next((c.figures.tunnel.static_heave_midspan for c in main if c.figures.tunnel), None)
+        shmax = next((c.figures.tunnel.static_heave_max for c in main if c.figures.tunnel), None)
         rows.append(["static heave at midspan", "~0.26 m, 'reaches a maximum of 0.26 m' (Section 8.1)",
                      f"{_f(sh, '.4f')} m at midspan; {_f(shmax, '.4f')} m the largest along the tunnel",
                      f"{_pct(sh, 0.26)} (midspan), {_pct(shmax, 0.26)} (largest)",
@@ -457,7 +460,7 @@ def _wave_motion_rows(main: list[CaseData], wave: list[CaseData], t_from: float)
     """Heave oscillation and range, and sway, of the wave load cases against Sections 7.2 and 8.1."""
     rows: list[list[str]] = []
     if wave:
-        hh = [c.figures["midspan"]["w_z"]["steady_half_range"] for c in wave]
+        hh = [c.figures.midspan.w_z.steady_half_range for c in wave]
         rows.append(["heave oscillation about the static heave (wave load cases, steady state)",
                      "± 0.05 m (Section 8.1)", f"± {_rng(hh, '.4f')} m (half the range from t = {t_from:g} s)",
                      f"{_pct(min(hh), 0.05)} to {_pct(max(hh), 0.05)}",
@@ -466,16 +469,16 @@ def _wave_motion_rows(main: list[CaseData], wave: list[CaseData], t_from: float)
                      " the support stiffness and the Airy kinematics (finite depth here; < 0.3 % from eq. 5.1), not by"
                      " damping. The thesis' figures also carry the ringing of its step-load start (Sections 6.3, 7.2),"
                      " which this model's static start does not have (docs/tunnel-model.md item 5)."])
-        lo = [c.figures["midspan"]["w_z"]["min"] for c in wave]
-        hi = [c.figures["midspan"]["w_z"]["max"] for c in wave]
+        lo = [c.figures.midspan.w_z.min for c in wave]
+        hi = [c.figures.midspan.w_z.max for c in wave]
         rows.append(["heave range at midspan (total)", "0.1 - 0.3 m (Section 7.2)",
                      f"{min(lo):.3f} - {max(hi):.3f} m", f"upper end {_pct(max(hi), 0.3)}",
                      "the upper end agrees; the thesis' lower end 0.1 m is the undershoot of its step-load start"
                      " (buoyancy applied as a step at t0, 'overshoots to about twice the static value and rings"
                      " down'), absent from the static start used here (tunnel.start_mode = 0; 1 reproduces it)."])
-        sw = [c.figures["midspan"]["w_y"]["max_abs"] for c in wave]
-        swh = [c.figures["midspan"]["w_y"]["steady_half_range"] for c in wave]
-        off = [c.figures["tunnel"].get("static.sway_midspan") for c in main if c.lc in (3, 4)]
+        sw = [c.figures.midspan.w_y.max_abs for c in wave]
+        swh = [c.figures.midspan.w_y.steady_half_range for c in wave]
+        off = [c.figures.tunnel.static_sway_midspan for c in main if c.lc in (3, 4)]
         rows.append(["sway at midspan (wave load cases)", "oscillates within ± 0.1 m (Sections 7.2, 8.1)",
                      f"largest |w_y| {_rng(sw, '.3f')} m; oscillation ± {_rng(swh, '.3f')} m; current-only offset"
                      f" {_rng(off, '.4f')} m", f"{_pct(min(sw), 0.1)} to {_pct(max(sw), 0.1)}",
@@ -492,7 +495,7 @@ def _twist_rows(main: list[CaseData]) -> list[list[str]]:
     rows: list[list[str]] = []
     st = [c for c in main if c.lc == 0]
     if st:
-        tw = [c.figures["midspan"]["phi"]["max_abs"] for c in st]
+        tw = [c.figures.midspan.phi.max_abs for c in st]
         rows.append(["twist at midspan, the car alone in still water", "order 1e-5 rad (Section 6.2, Fig. 6.1)",
                      f"{_rng([x * 1e6 for x in tw], '.2f')} µrad (largest |phi|)", "same order",
                      "agrees in order. This model's torsion uses the polar mass moment (the thesis' diametral one is"
@@ -505,7 +508,7 @@ def _structural_check_rows(wave: list[CaseData]) -> list[list[str]]:
     """The checks of Tables 1.1 and 7.1 the thesis discusses (Section 7.2)."""
     rows: list[list[str]] = []
     if wave:
-        groups = [c.figures.get("check_groups") or {} for c in wave]
+        groups = [c.figures.check_groups or {} for c in wave]
 
         def g(name):
             vals = [gr[name] for gr in groups if name in gr]
@@ -516,8 +519,8 @@ def _structural_check_rows(wave: list[CaseData]) -> list[list[str]]:
         if heave:
             rows.append(["Table 1.1 heave L/350 = 0.143 m (50 m between vertical supports)",
                          "'might not be met at sections close to the supports', met in the central part (Section 7.2)",
-                         f"dynamic heave at the monitors (L/4, L/2, 3L/4) {_rng([x['value'] for x in heave], '.4f')} m:"
-                         f" {_pf(all(x['passed'] for x in heave))}", "consistent",
+                         f"dynamic heave at the monitors (L/4, L/2, 3L/4) {_rng([x.value for x in heave], '.4f')} m:"
+                         f" {_pf(all(x.passed for x in heave))}", "consistent",
                          "the monitors are in the central part, where the thesis finds the criterion met. Near the"
                          " shores the static heave rises from 0 to 0.25 m within the first spans, a differential"
                          " deflection the thesis reads against 0.14 m; here the static shape is the rail's datum"
@@ -525,14 +528,14 @@ def _structural_check_rows(wave: list[CaseData]) -> list[list[str]]:
         if sway:
             rows.append(["Table 1.1 sway L/200 = 0.5 m (100 m between inclined groups)",
                          "'always met, the maximum displacement is around 0.1 m' (Section 7.2)",
-                         f"{_rng([x['value'] for x in sway], '.3f')} m: {_pf(all(x['passed'] for x in sway))}",
+                         f"{_rng([x.value for x in sway], '.3f')} m: {_pf(all(x.passed for x in sway))}",
                          "agrees", "met with a margin of four, as in the thesis."])
         acc = g("vertical acceleration") + g("horizontal acceleration")
         if acc:
             rows.append(["Table 7.1 / 1.1 tunnel accelerations", "sway below the limit; heave 'ten times bigger',"
                          " attributed to the step-load noise (Section 7.2)",
-                         f"largest {max(x['value'] for x in acc):.3f} m/s² (limits 0.3 horizontal, 0.5 vertical):"
-                         f" {_pf(all(x['passed'] for x in acc))}", "agrees with the thesis' reading",
+                         f"largest {max(x.value for x in acc):.3f} m/s² (limits 0.3 horizontal, 0.5 vertical):"
+                         f" {_pf(all(x.passed for x in acc))}", "agrees with the thesis' reading",
                          "with a static start there is no step-load noise; the wave-driven accelerations are"
                          " omega^2 times the displacement amplitude, a few hundredths of m/s²."])
     return rows
@@ -609,7 +612,8 @@ def qualitative_rows(cases: list[CaseData], t_from: float) -> list[list[str]]:
                          " the vehicle enters' (Section 6.4)",
                          f"dynamic midspan heave before the car enters {_rng([b * 1e3 for b in before], '.3f')} mm,"
                          f" while it crosses {_rng([d * 1e3 for d in during], '.2f')} mm",
-                         "agrees" if max(before) < 0.1 * min(during) else "differs",
+                         "agrees" if max(before) < CLAIMS["load_cases.current_only_heave"].tolerance * min(during)
+                         else "differs",
                          "a steady current only offsets the tunnel sideways; the car's weight is the only vertical load"
                          " that changes."])
     pairs = [((1, 5, 7), "H 5 m, T 8 s"), ((2, 6, 8), "H 4.5 m, T 12 s")]
@@ -618,15 +622,15 @@ def qualitative_rows(cases: list[CaseData], t_from: float) -> list[list[str]]:
             cs = [by.get((lc, v)) for lc in lcs]
             if None in cs:
                 continue
-            hr = [c.figures["midspan"]["w_z"]["steady_half_range"] for c in cs]
-            sr = [c.figures["midspan"]["w_y"]["steady_half_range"] for c in cs]
+            hr = [c.figures.midspan.w_z.steady_half_range for c in cs]
+            sr = [c.figures.midspan.w_y.steady_half_range for c in cs]
             red = (hr[0] - min(hr[1:])) / hr[0] * 100
             rows.append([f"'the current flow induces a bigger reduction of the vibrations for H = 5 m due to the"
                          f" non-linear damping in the Morison drag' (Section 6.4): {sea}, {v:g} m/s",
                          f"heave ± {', '.join(f'{x:.4f}' for x in hr)} m and sway ± {', '.join(f'{x:.4f}' for x in sr)} m"
                          f" for LC{lcs[0]}, LC{lcs[1]}, LC{lcs[2]} (current 0, 1, 1.5 m/s): heave reduced by"
                          f" {red:.2f} %",
-                         "differs" if abs(red) < 2 else "agrees",
+                         "differs" if CLAIMS["load_cases.current_reduction"].agrees(red) else "agrees",
                          "the waves drive the tunnel well below its first modes (0.08 - 0.125 Hz against 0.28 and"
                          " 0.43 Hz), where the response is stiffness-controlled and damping, the drag's included, cannot"
                          " reduce it; the drag damping (rho C_D D |U| / m ~ 0.04 1/s) acts on the ringing at the natural"
@@ -669,19 +673,19 @@ def _critical_load_case_answer(by: dict[tuple[int, float], CaseData]) -> list[st
             lcs = sorted({c.lc for v, c in vals if abs(v - top) <= tol})
             return top, lcs
 
-        sway = best("sway", lambda c: c.figures["midspan"]["w_y"]["max_abs"])
-        heave = best("heave", lambda c: c.figures["midspan"]["w_z"]["steady_half_range"])
-        ten = best("T", lambda c: c.figures["tunnel"].get("cable_min_tension_N"), largest=False)
-        acc = best("a", lambda c: c.figures["midspan"]["a_y"]["max_abs"])
+        sway = best("sway", lambda c: c.figures.midspan.w_y.max_abs)
+        heave = best("heave", lambda c: c.figures.midspan.w_z.steady_half_range)
+        ten = best("T", lambda c: c.figures.tunnel.cable_min_tension_N, largest=False)
+        acc = best("a", lambda c: c.figures.midspan.a_y.max_abs)
         util = []
         for c in wave:
-            groups = c.figures.get("check_groups") or {}
-            struct = {k: g for k, g in groups.items() if g.get("where") in ("monitors",) or "deflection" in k
+            groups = c.figures.check_groups or {}
+            struct = {k: g for k, g in groups.items() if g.where in ("monitors",) or "deflection" in k
                       or "(wave)" in k or "acceleration" in k}
-            struct = {k: g for k, g in struct.items() if g.get("worst_ratio") is not None}
+            struct = {k: g for k, g in struct.items() if g.worst_ratio is not None}
             if struct:
-                k, g = max(struct.items(), key=lambda kv: kv[1]["worst_ratio"])
-                util.append((g["worst_ratio"], c, k))
+                k, g = max(struct.items(), key=lambda kv: kv[1].worst_ratio)
+                util.append((g.worst_ratio, c, k))
         txt = "**Most critical load case.** "
         parts = []
         if sway:
@@ -699,7 +703,7 @@ def _critical_load_case_answer(by: dict[tuple[int, float], CaseData]) -> list[st
             r, c, k = max(util, key=lambda x: x[0])
             txt += (f" The structural check closest to its limit is '{k}' at {r * 100:.0f} % of the limit"
                     f" ({c.label}); every structural check passes in every load case" if all(
-                        all(g["passed"] for kk, g in (cc.figures.get("check_groups") or {}).items()
+                        all(g.passed for kk, g in (cc.figures.check_groups or {}).items()
                             if not kk.startswith(("Sperling", "EN 12299", "thesis illness", "ISO 2631", "wheel")))
                         for cc in wave) else f" The structural check closest to its limit is '{k}' ({c.label}),"
                                              f" at {r * 100:.0f} % of the limit")
@@ -721,7 +725,7 @@ def _critical_load_case_answer(by: dict[tuple[int, float], CaseData]) -> list[st
                     + ".")
             diffs = []
             for lc in {c.lc for c in wave}:
-                same = [c.figures["midspan"]["w_y"]["max_abs"] for c in wave if c.lc == lc]
+                same = [c.figures.midspan.w_y.max_abs for c in wave if c.lc == lc]
                 if len(same) > 1:
                     diffs.append((max(same) - min(same)) / max(same))
             if diffs:
@@ -766,7 +770,7 @@ def _comfort_at_speed(v: float, cs: list[CaseData], rigid: dict[float, CaseData]
     wl = [c.row["W_comfort_lateral_ay_centre"] for c in cs]
     nmv = [c.row["n_mv"] for c in cs if c.row.get("n_mv") is not None]
     vi = [c.row["vi_iso_percent"] for c in cs if c.row.get("vi_iso_percent") is not None]
-    failing = sorted({c.label for c in cs if any(not g["passed"] for k, g in (c.figures.get("check_groups") or {})
+    failing = sorted({c.label for c in cs if any(not g.passed for k, g in (c.figures.check_groups or {})
                                                  .items() if k.startswith(("Sperling", "EN 12299", "thesis illness",
                                                                            "ISO 2631")))})
     s = (f"At **{v:g} m/s**: ride quality W = {_rng(wq)} ('{sperling_class(max(wq), 'quality')}', limit 3.0),"
@@ -793,11 +797,11 @@ def _comfort_at_speed(v: float, cs: list[CaseData], rigid: dict[float, CaseData]
     if failing:
         why = {}
         for c in cs:
-            for k, g in (c.figures.get("check_groups") or {}).items():
-                if not g["passed"] and k.startswith(("Sperling", "EN 12299", "thesis illness", "ISO 2631")):
+            for k, g in (c.figures.check_groups or {}).items():
+                if not g.passed and k.startswith(("Sperling", "EN 12299", "thesis illness", "ISO 2631")):
                     why.setdefault(k, []).append(g)
-        reasons = "; ".join(f"{k} up to {max(g['value'] for g in gs):.3f} > {gs[0]['limit']:g}"
-                            f" (worst at {max(gs, key=lambda g: g['value'])['where'].split(' ')[-1]})"
+        reasons = "; ".join(f"{k} up to {max(g.value for g in gs):.3f} > {gs[0].limit:g}"
+                            f" (worst at {max(gs, key=lambda g: g.value).where.split(' ')[-1]})"
                             for k, gs in why.items())
         s += (f" **Not comfortable by the limits used here** in {len(failing)} of {len(cs)} case(s): {reasons}.")
         bad = True
@@ -847,6 +851,12 @@ def build(ctx: Context) -> Section:
     return sec
 
 
+def _half_range(c: CaseData, q: str) -> float | None:
+    """Half the steady-state range of a midspan quantity, None where the case has none."""
+    m = rt.get(c.figures.midspan, q)
+    return m.steady_half_range if m is not None else None
+
+
 def load_case_findings(cases: list[CaseData]) -> dict[str, Any]:
     """Key numbers of the load-case study for the suite report's answers."""
     main = [c for c in cases if c.ok and c.lc and c.group != "variant"]
@@ -855,10 +865,8 @@ def load_case_findings(cases: list[CaseData]) -> dict[str, Any]:
         return out
     worst = max(main, key=lambda c: (c.row.get("W_quality_az_centre") or 0.0))
     out["worst_ride_quality"] = {"case": worst.label, "value": worst.row.get("W_quality_az_centre")}
-    heave = max(main, key=lambda c: ((c.figures.get("midspan") or {}).get("w_z") or {}).get("steady_half_range") or 0)
-    out["largest_heave_oscillation"] = {"case": heave.label,
-                                        "value": ((heave.figures.get("midspan") or {}).get("w_z") or {})
-                                        .get("steady_half_range")}
+    heave = max(main, key=lambda c: _half_range(c, "w_z") or 0)
+    out["largest_heave_oscillation"] = {"case": heave.label, "value": _half_range(heave, "w_z")}
     out["all_checks_passed"] = all(not c.row.get("checks_failed") for c in main)
     out["runs"] = len(main)
     out["comfort_failed_runs"] = [c.label for c in main if any(x.startswith("Sperling") for x in

@@ -5,31 +5,32 @@ from one run's calculated parameters (the suite report's first comparison block)
 
 from __future__ import annotations
 
-from . import Section
+from .base import Section
 from . import common
+from ..thesis_claims import CLAIMS
 
-#: Table 5.3
-TABLE_5_3 = {"section.EI": (9e13, "EI [N m²]"), "section.GJ": (7.6e13, "GJ [N m²]"),
-             "section.weight": (1.69e6, "weight G1 [N/m]"), "section.buoyancy": (2.5e6, "buoyancy G3 [N/m]"),
-             "section.BWR": (1.48, "BWR [-]")}
+#: Table 5.3: calculated parameter -> (the thesis' value, the row's name)
+_TABLE_5_3_NAMES = {"section.EI": "EI [N m²]", "section.GJ": "GJ [N m²]", "section.weight": "weight G1 [N/m]",
+                    "section.buoyancy": "buoyancy G3 [N/m]", "section.BWR": "BWR [-]"}
+TABLE_5_3 = {k: (CLAIMS.value("model.table_5_3")[k], name) for k, name in _TABLE_5_3_NAMES.items()}
 #: Tables 5.5 (wet) and 5.6 (dry), sway (H) and heave (V) modes 1-10, Hz
 TABLE_5_5_6 = {
-    "sway.frequency_wet": [0.292, 0.305, 0.356, 0.467, 0.640, 0.871, 1.155, 1.489, 1.871, 2.312],
-    "heave.frequency_wet": [0.427, 0.436, 0.473, 0.561, 0.712, 0.925, 1.197, 1.521, 1.897, 2.318],
-    "sway.frequency_dry": [0.459, 0.480, 0.560, 0.735, 1.008, 1.371, 1.818, 2.343, 2.945, 3.640],
-    "heave.frequency_dry": [0.672, 0.686, 0.745, 0.884, 1.121, 1.457, 1.883, 2.394, 2.985, 3.649],
+    "sway.frequency_wet": CLAIMS.value("model.table_5_5_sway_wet"),
+    "heave.frequency_wet": CLAIMS.value("model.table_5_5_heave_wet"),
+    "sway.frequency_dry": CLAIMS.value("model.table_5_6_sway_dry"),
+    "heave.frequency_dry": CLAIMS.value("model.table_5_6_heave_dry"),
 }
 #: Table 5.6's first torsion mode (Hz)
-TORSION_1 = 1.898
+TORSION_1 = CLAIMS.value("model.table_5_6_torsion_1")
 #: Table 5.11, rad/s
-TABLE_5_11 = [6.69, 8.98, 41.56, 41.56, 43.28, 43.28]
+TABLE_5_11 = CLAIMS.value("model.table_5_11")
 
 
 def reference_case(cases):
     """A finished tunnel run with the thesis' structure (1 km, 45° cables, default section)."""
     for c in cases:
         p = ((c.config.get("tunnel") or {}).get("parameters") or {})
-        if c.ok and (c.summary.get("tunnel") or {}).get("calculated") and not any(
+        if c.ok and common._calculated(c, tunnel=True).values and not any(
                 k in p for k in ("tunnel.length", "cables.inclination_deg", "cables.spacing", "tunnel.support_model")):
             return c
     return None

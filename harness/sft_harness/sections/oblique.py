@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from . import Context, Section
+from .base import Context, Section
 from . import common as cm
 from .beyond import (THESIS_SWAY_OSC, calc, car_speed, midspan_amplitudes, min_tension, params, sea_state,
                      steady_from, tunnel_length, wet_mass, with_values)
@@ -98,8 +98,8 @@ def _quiet_from(ctx: Context, c) -> float:
     """Start of the steady state without the cars: 5 s after the last car has left, where
     at least one wave period of record follows; otherwise steady_from. (The car's own dip
     of a few mm would mask the small responses of the oblique seas.)"""
-    ends = [w[1] for w in ((v.get("window_s") for v in (c.figures.get("cars") or {}).values())) if w]
-    t_end = cm._num(c.figures.get("duration_s"))
+    ends = [w[1] for w in (v.window_s for v in (c.figures.cars or {}).values()) if w]
+    t_end = cm._num(c.figures.duration_s)
     period = float(params(c).get("waves.period", 8.0))
     if ends and t_end is not None and max(ends) + 5.0 + period <= t_end:
         return max(max(ends) + 5.0, steady_from(ctx, c))

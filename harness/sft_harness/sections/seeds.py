@@ -17,7 +17,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from . import Context, Section
+from .base import Context, Section
 from . import common as cm
 from .beyond import (F, TABLE_6_4_SINGLE, THESIS_HEAVE_OSC, THESIS_SWAY_OSC, car_speed, channel_from, half_range,
                      min_tension, params, sea_state, spread, steady_from, with_values)

@@ -16,8 +16,9 @@ from typing import Any
 
 import numpy as np
 
-from . import Context, Section
+from .base import Context, Section
 from . import common
+from ..result_types import CheckGroup
 
 #: The structural check families, in the order of Tables 1.1 and 7.1, with short names.
 STRUCTURAL = [
@@ -40,8 +41,8 @@ VI_LIMIT_PERCENT = 10.0
 IR_UNWELL = 1.0
 
 
-def _group(c, family: str) -> dict[str, Any] | None:
-    groups = c.figures.get("check_groups") or {}
+def _group(c, family: str) -> CheckGroup | None:
+    groups = c.figures.check_groups or {}
     for k, g in groups.items():
         if k == family or k.startswith(family + " ("):
             return g
@@ -69,12 +70,12 @@ def check_table(cases: list) -> tuple[list[str], list[list[str]]]:
             if g is None:
                 row.append("-")
                 continue
-            ok = ok and bool(g["passed"])
+            ok = ok and bool(g.passed)
             if k.startswith("cable slack"):
-                row.append("none" if g["passed"] else "FAIL: slack")
+                row.append("none" if g.passed else "FAIL: slack")
                 continue
-            share = f" ({g['worst_ratio'] * 100:.0f} %)" if g.get("worst_ratio") is not None else ""
-            row.append(f"{'' if g['passed'] else 'FAIL '}{common.f(g['value'], '.3g')}{share}")
+            share = f" ({g.worst_ratio * 100:.0f} %)" if g.worst_ratio is not None else ""
+            row.append(f"{'' if g.passed else 'FAIL '}{common.f(g.value, '.3g')}{share}")
         row.append("pass" if ok else "FAIL")
         rows.append(row)
     return header, rows
@@ -82,7 +83,7 @@ def check_table(cases: list) -> tuple[list[str], list[list[str]]]:
 
 def _unit(cases: list, family: str) -> str:
     g = next((g for c in cases for g in [_group(c, family)] if g), None)
-    return (g or {}).get("units") or "-"
+    return (g.units if g is not None else None) or "-"
 
 
 def exposure_rows(cases: list) -> tuple[list[str], list[list[str]]]:
@@ -110,7 +111,7 @@ def exposure_rows(cases: list) -> tuple[list[str], list[list[str]]]:
 def fig_spectra_at_monitors(c, path, t_from: float):
     """Fig. 7.3: steady-state acceleration amplitude spectra at the three monitors."""
     plt = common.plt()
-    xs = (c.summary.get("tunnel") or {}).get("monitors_x_m") or {}
+    xs = common.monitors_x(c)
     if not xs:
         return None
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.4))
@@ -184,7 +185,7 @@ def build(ctx: Context) -> Section:
 
 
 def _all_passed(c) -> bool:
-    return all((_group(c, k) or {"passed": True})["passed"] for k, _ in STRUCTURAL)
+    return all(g is None or g.passed for g in (_group(c, k) for k, _ in STRUCTURAL))
 
 
 def comparison(cases: list) -> list[list[str]]:
@@ -225,8 +226,8 @@ def answers(cases: list) -> tuple[list[str], dict[str, Any]]:
     for c in cases:
         for k, short in STRUCTURAL:
             g = _group(c, k)
-            if g and g.get("worst_ratio") is not None:
-                worst.append((g["worst_ratio"], short, c))
+            if g is not None and g.worst_ratio is not None:
+                worst.append((g.worst_ratio, short, c))
     fig["structural_all_pass"] = len(ok) == len(cases)
     if worst:
         r, short, c = max(worst, key=lambda x: x[0])

@@ -20,13 +20,14 @@ from typing import Any
 
 import numpy as np
 
-from . import Context, Section
+from .base import Context, Section
 from . import common as cm
 from .. import study as studymod
+from ..thesis_claims import CLAIMS
 
 F = studymod.THESIS_SPERLING_FACTOR
 #: Table 6.4 (thesis units, m/s^2): ride quality, ride comfort.
-TABLE_6_4 = {"single": (0.7436, 0.6780), "first": (0.7435, 0.6779), "last": (0.7445, 0.6789)}
+TABLE_6_4 = {role: tuple(CLAIMS.value("train.table_6_4")[f"{role} train car"]) for role in ("single", "first", "last")}
 #: The central part of the crossing for the thesis' moment statement (fraction of L).
 CENTRAL = (0.25, 0.75)
 _ROLE = {"single": "single train car", "first": "first car of the train", "last": "last car of the train"}
@@ -500,8 +501,9 @@ def _row_last_vs_single(v: float, single, train) -> list[str]:
     s, first, last = _sperling(single, 1), _sperling(train, 1), _sperling(train, n_cars(train))
     return [f"last car against the single car, ride quality / comfort, LC8, {v:g} m/s",
             f"{_pct(TABLE_6_4['last'][0], TABLE_6_4['single'][0], '+.2f')} /"
-            f" {_pct(TABLE_6_4['last'][1], TABLE_6_4['single'][1], '+.2f')} (Table 6.4: 0.7445 vs 0.7436,"
-            " 0.6789 vs 0.6780; Section 8.1 'negligible')",
+            f" {_pct(TABLE_6_4['last'][1], TABLE_6_4['single'][1], '+.2f')} (Table 6.4: {TABLE_6_4['last'][0]:.4f} vs"
+            f" {TABLE_6_4['single'][0]:.4f}, {TABLE_6_4['last'][1]:.4f} vs {TABLE_6_4['single'][1]:.4f}; Section 8.1"
+            " 'negligible')",
             f"{_pct(last['q'], s['q'], '+.2f')} / {_pct(last['cmf'], s['cmf'], '+.2f')}"
             f" (first car: {_pct(first['q'], s['q'], '+.2f')})",
             "same size (tenths of a percent)",

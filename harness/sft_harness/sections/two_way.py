@@ -16,12 +16,13 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from . import Context, Section
+from .base import Context, Section
 from . import common as cm
 from .beyond import F, calc, car_labels, car_value, channel_from, min_tension, worst_car
+from ..thesis_claims import CLAIMS
 
 #: Table 6.4, first and last car of the 8-car train (thesis units, m/s^2): ride quality, ride comfort
-TABLE_6_4_TRAIN = {"first": (0.7435, 0.6779), "last": (0.7445, 0.6789)}
+TABLE_6_4_TRAIN = {role: tuple(CLAIMS.value("train.table_6_4")[f"{role} train car"]) for role in ("first", "last")}
 
 #: A case label: sea, cars per train, speed, timing ("still-c1-v100-meet-mid")
 _TW = re.compile(r"^(?P<env>[a-z0-9]+)-c(?P<cars>\d+)-v(?P<speed>[\d.]+)-(?P<timing>meet-mid|meet-3q|apart|alone)$")

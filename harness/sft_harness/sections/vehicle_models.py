@@ -15,16 +15,20 @@ from typing import Any
 
 import numpy as np
 
-from . import Context, Section
+from .base import Context, Section
 from . import common as cm
+from ..thesis_claims import CLAIMS
 
 MODELS = ("moving_load", "moving_mass", "sprung_mass", "car_6dof")
 MODEL_NAMES = {"moving_load": "moving load", "moving_mass": "moving mass", "sprung_mass": "sprung mass",
                "car_6dof": "6-DOF car"}
 RAIL_NAMES = {"none": "smooth rail", "harmonic": "Table 6.2 irregularity"}
-#: The thesis' numbers of Section 6.2 (shared/thesis.txt).
-THESIS = {"twist_difference": 0.05, "twist_order": 1e-5, "R_ext": 9.0, "twist_share": 0.10,
-          "passage": {50.0: 20.0, 100.0: 10.0}, "L": 1000.0, "P0": 160e3}
+#: The thesis' numbers of Section 6.2 (thesis_claims.toml).
+THESIS = {"twist_difference": CLAIMS.value("vehicle_models.twist_difference"),
+          "twist_order": CLAIMS.value("load_cases.twist_order"), "R_ext": CLAIMS.value("vehicle_models.R_ext"),
+          "twist_share": CLAIMS.value("vehicle_models.twist_share"),
+          "passage": {float(v): t for v, t in CLAIMS.value("vehicle_models.passage").items()},
+          "L": CLAIMS.value("vehicle_models.L"), "P0": CLAIMS.value("vehicle_models.P0")}
 
 
 # --------------------------------------------------------------------------------------
@@ -386,9 +390,9 @@ def _torsion_f1(c) -> float | None:
 
 def _case_row(r: dict[str, Any]) -> list[str]:
     c = r["case"]
-    cars = (c.figures.get("cars") or {}).values()
-    lo = [x.get("wheel_Fz_min_N") for x in cars if x.get("wheel_Fz_min_N") is not None]
-    hi = [x.get("wheel_Fz_max_N") for x in cars if x.get("wheel_Fz_max_N") is not None]
+    cars = (c.figures.cars or {}).values()
+    lo = [x.wheel_Fz_min_N for x in cars if x.wheel_Fz_min_N is not None]
+    hi = [x.wheel_Fz_max_N for x in cars if x.wheel_Fz_max_N is not None]
     tpk = cm.value(c, "midspan.w_z.t_dynamic_max")
     w = static_wheel_load(c)
     return [c.label, RAIL_NAMES.get(rail(c), rail(c)), train_name(n_cars(c)), model_name(c), cm.f(speed(c), "g"),
