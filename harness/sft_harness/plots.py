@@ -26,15 +26,7 @@ import numpy as np  # noqa: E402
 
 from . import comfort, ports  # noqa: E402
 from .evaluate import TunnelChannels, line_spectrum, profile_arrays  # noqa: E402
-from .results import atomic_path  # noqa: E402
-
-_DPI = 110
-
-
-def _save(fig, path: Path) -> None:
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=_DPI, format="png")
-    plt.close(fig)
+from .figures import save as _save  # noqa: E402  (the one way a figure is saved)
 
 
 def _cars_to_show(outcome) -> list[int]:

@@ -108,7 +108,7 @@ def test_reduced_study_runs_its_cases(reduced):
     assert res.failed == [] and all(c.ok for c in cases)
     # the monitors the study sets (a String parameter) are where it asks
     c = next(c for c in cases if c.label == "boes-v280")
-    assert c.summary["tunnel"]["monitors_x_m"] == {"1": 500.0, "2": 750.0, "3": 900.0}
+    assert c.summary.tunnel.monitors_x_m == {"1": 500.0, "2": 750.0, "3": 900.0}
     assert cs.support(c) == "BOES" and cs.support(next(c for c in cases if c.label == "boef-v50")) == "BOEF"
 
 
@@ -124,7 +124,7 @@ def test_reduced_section_has_its_figures_rows_and_physics(reduced):
     assert any(k.startswith("lowest critical speed of eq. 6.2") for k in rows)
     assert all(len(r) == 5 and all(r) for r in sec.comparison)
     by = {c.label: c for c in cases}
-    mid = {lab: by[lab].figures["midspan"]["w_z"]["dynamic_max_abs"] for lab in by}
+    mid = {lab: by[lab].figures.midspan.w_z.dynamic_max_abs for lab in by}
     # the resonance: the response near eq. 6.2's lowest mode is about twice the one well below or above it
     assert mid["boes-v280"] > 1.6 * mid["boes-v50"] and mid["boes-v280"] > 1.4 * mid["boes-v600"]
     f = sec.findings
@@ -140,7 +140,7 @@ def test_reduced_section_has_its_figures_rows_and_physics(reduced):
     assert mid["boef-v50"] == pytest.approx(qs, rel=0.03)
     assert mid["boes-v50"] == pytest.approx(qs, rel=0.10)
     # the largest displacement at the critical speed lies in the right part of the tunnel, near the last monitor
-    x = by["boes-v280"].figures["profile"]["w_z"]["x_dynamic_max"]
+    x = by["boes-v280"].figures.profile.w_z.x_dynamic_max
     assert x > 0.75 * cs.length(by["boes-v280"])
     d = cs.derived(by["boes-v280"])
     assert d["t_exit"] == pytest.approx(1.0 + (1000.0 + 20.5) / 280.0, abs=0.01)

@@ -48,6 +48,28 @@ def test_suite_runs_every_reduced_study_and_writes_the_suite_report(suite_run):
         assert (out / "reduced" / img.split('"')[0]).exists()
 
 
+def test_every_report_opens_with_the_summary_table(suite_run):
+    """The question, the verdict, the key figure and a link per section, before the prose;
+    each link points at a heading of the page."""
+    out, _ = suite_run
+    for page in [out / "reduced" / "report.md"] + [out / f"{n}-reduced" / "report.md" for n in STUDIES]:
+        md = page.read_text()
+        head, _, rest = md.partition("\n\n## Summary\n\n| section | question | verdict | key figure | beside the thesis |")
+        assert head.startswith("# ") and "\n" not in head, (page, head[:200])  # right below the title
+        table = rest.split("\n\n")[0].splitlines()[1:]
+        assert table, page
+        html = page.with_suffix(".html").read_text()
+        for line in table:
+            link = line.split("](#")[1].split(")")[0] if "](#" in line else None
+            if link:
+                assert f'id="{link}"' in html, (page.name, link)
+    suite_md = (out / "reduced" / "report.md").read_text()
+    summary = suite_md.split("## Summary")[1].split("\n\n")[1]
+    assert "| Is it comfortable? | Not comfortable by the limits used here |" in summary
+    assert "| Is the rail unevenness critical? | Yes |" in summary
+    assert "shared/thesis.txt" not in suite_md and "Comfort Assessment\", master's thesis)" in suite_md
+
+
 def test_model_rows_reproduce_table_5_3(suite_run):
     out, _ = suite_run
     cases, _ = _sections(out / "load_cases-reduced")
