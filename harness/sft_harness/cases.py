@@ -1,0 +1,195 @@
+"""The cases of a study folder as the report reads them.
+
+:func:`load_cases` reads ``study.json`` and every case's folder (``config.toml``,
+``summary.json``, the key figures) into :class:`CaseData`; each case is matched to the
+thesis' load cases (Table 6.1) by its tunnel parameters (wave height and period,
+current speed), not by its name (:func:`identify_lc`).
+"""
+
+from __future__ import annotations
+
+import json
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+
+from . import study as studymod
+from .result_types import KeyFigures, RunSummary, StudyIndex, key_figures, read_study, read_summary
+from .thesis_claims import CLAIMS
+
+#: Table 6.1 with Table 5.8's regular waves: LC -> (wave height m, period s, current m/s);
+#: 0 is still water (the thesis preset).
+TABLE_6_1 = {int(k): tuple(v) for k, v in CLAIMS.value("load_cases.table_6_1").items()}
+
+
+def lc_name(lc: int | None) -> str:
+    if lc is None:
+        return "-"
+    if lc == 0:
+        return "still water"
+    h, t, c = TABLE_6_1[lc]
+    parts = ([f"H {h:g} m, T {t:g} s"] if h else []) + ([f"current {c:g} m/s"] if c else [])
+    return f"LC{lc} ({' + '.join(parts)})"
+
+
+# --------------------------------------------------------------------------------------
+# The cases as the report sees them
+# --------------------------------------------------------------------------------------
+
+
+@dataclass
+class CaseData:
+    """One case of a study: its definition, state, key figures (typed, study.json), the
+    run's summary (typed, summary.json; None before it ran), its configuration, and what
+    the report derives (the Table 6.1 load case, the speed)."""
+
+    label: str
+    group: str
+    values: dict[str, Any]
+    status: str
+    error: str | None
+    folder: Path
+    figures: KeyFigures
+    row: dict[str, Any]           # the study's flat summary row (sft_harness.study.summary_rows)
+    config: dict[str, Any] = field(default_factory=dict)
+    summary: RunSummary | None = None
+    lc: int | None = None
+    rigid: bool = False
+    speed: float | None = None
+    _series: dict[str, np.ndarray] | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+    @property
+    def waves(self) -> tuple[float, float] | None:
+        p = (self.config.get("tunnel") or {}).get("parameters") or {}
+        if int(p.get("waves.type", 0) or 0) == 0 or float(p.get("waves.height", 0.0) or 0.0) <= 0:
+            return None
+        return float(p["waves.height"]), float(p.get("waves.period", 8.0))
+
+    @property
+    def window(self) -> tuple[float, float] | None:
+        car = self.figures.first_car()
+        w = car.window_s if car else None
+        return (float(w[0]), float(w[1])) if w else None
+
+    @property
+    def car_label(self) -> str | None:
+        return next(iter(self.figures.cars or {}), None)
+
+    def series(self) -> dict[str, np.ndarray]:
+        """Midspan monitor channels (w_y, w_z, phi, a_y, a_z) and the first car's body.*."""
+        if self._series is None:
+            k = self.figures.midspan.monitor if self.figures.midspan else None
+            names = [f"tunnel:monitor[{k}].{q}" for q in ("w_y", "w_z", "phi", "a_y", "a_z")] if k else []
+            car = self.car_label
+            if car:
+                names += [f"{car}:body.{q}" for q in ("az", "ay")]
+            try:
+                raw = studymod.load_channels(self.folder, names)
+            except Exception:
+                raw = {}
+            out = {"t": raw.get("t", np.zeros(0))}
+            for n, v in raw.items():
+                if n != "t":
+                    out[n.split(":", 1)[1].replace(f"monitor[{k}].", "").replace("body.", "")] = v
+            self._series = out
+        return self._series
+
+
+def _toml(path: Path) -> dict[str, Any]:
+    try:
+        return tomllib.loads(path.read_text())
+    except (OSError, tomllib.TOMLDecodeError):
+        return {}
+
+
+def identify_lc(cfg: Mapping[str, Any]) -> int | None:
+    """The Table 6.1 load case whose environment a resolved configuration has (0: still
+    water), or None (another sea state or the rigid track)."""
+    t = cfg.get("tunnel") or {}
+    if not t or t.get("fmu") == "rigid":
+        return None
+    p = t.get("parameters") or {}
+    if int(p.get("waves.type", 0) or 0) not in (0, 1):
+        return None
+    h = float(p.get("waves.height", 0.0) or 0.0) if int(p.get("waves.type", 0) or 0) == 1 else 0.0
+    per = float(p.get("waves.period", 8.0)) if h else 0.0
+    c = float(p.get("current.speed", 0.0) or 0.0)
+    if h and abs(float(p.get("waves.direction_deg", 90.0)) - 90.0) > 1e-9:
+        return None
+    for lc, (hh, tt, cc) in TABLE_6_1.items():
+        if abs(h - hh) < 1e-9 and abs(per - tt) < 1e-9 and abs(c - cc) < 1e-9:
+            return lc
+    return None
+
+
+def _summary(path: Path) -> RunSummary | None:
+    try:
+        return read_summary(path)
+    except (OSError, json.JSONDecodeError):  # not written (yet), or cut short: the case has no summary
+        return None
+
+
+def read_index(folder: Path) -> StudyIndex:
+    """A study folder's study.json (FormatError: of a newer major version, or damaged)."""
+    path = folder / "study.json"
+    if not path.exists():
+        raise FileNotFoundError(f"{folder}: no study.json (run the study first: python -m sft_harness.study run ...)")
+    return read_study(path)
+
+
+def _study(index: StudyIndex, folder: Path) -> studymod.Study:
+    """The study definition as the index recorded it."""
+    cases = [studymod.Case(label=c.label, base=c.base or "", group=c.group or "", values=c.values or {},
+                           sets=c.set or {}, inline=c.config or {}, study=index.name or "") for c in index.cases]
+    return studymod.Study(name=index.name or folder.name, description=index.description or "",
+                          path=Path(index.definition) if index.definition else None, cases=cases,
+                          axes=[studymod.Axis(a.name, a.values, a.keys or []) for a in index.axes],
+                          report=index.report or {})
+
+
+def load_cases(folder: Path) -> tuple[StudyIndex, list[CaseData], studymod.Study]:
+    """The study index, its cases as the report reads them, and the study definition."""
+    index = read_index(folder)
+    ss_from = float((index.report or {}).get("steady_state_from", 0.0))
+    st = _study(index, folder)
+    records, figures = {}, {}
+    for c in index.cases:
+        cf = folder / (c.folder or f"cases/{c.label}")
+        fig = c.figures
+        if not to_plain(fig) and (cf / "summary.json").exists():  # an index written before the case finished
+            fig = key_figures(studymod.case_figures(cf, ss_from), f"{cf}: key figures")
+        status = c.status
+        if status in (None, "pending") and studymod.finished_ok(cf):
+            status = "ok"
+        figures[c.label] = fig or KeyFigures()
+        records[c.label] = {"status": status, "skipped": c.skipped, "error": c.error, "wall_s": c.wall_s,
+                            "figures": to_plain(fig)}
+    rows = {r["label"]: r for r in studymod.summary_rows(st, records)}
+    out = []
+    for c in index.cases:
+        cf = folder / (c.folder or f"cases/{c.label}")
+        rec = records[c.label]
+        cfg = _toml(cf / "config.toml")
+        cd = CaseData(label=c.label, group=c.group or "", values=c.values or {}, status=rec["status"] or "pending",
+                      error=rec["error"], folder=cf, figures=figures[c.label], row=rows[c.label], config=cfg,
+                      summary=_summary(cf / "summary.json"))
+        cd.lc = identify_lc(cfg)
+        cd.rigid = (cfg.get("tunnel") or {}).get("fmu") == "rigid"
+        car = cd.figures.first_car()
+        cd.speed = abs(float(car.speed_m_s)) if car and car.speed_m_s is not None else (
+            abs(float(c.values["speed"])) if "speed" in (c.values or {}) else None)
+        out.append(cd)
+    return index, out, st
+
+
+def to_plain(fig: KeyFigures | None) -> dict[str, Any]:
+    """Key figures as the plain dict the study's summary rows read (sft_harness.study.summary_rows)."""
+    from .result_types import to_obj
+    return to_obj(fig) if fig is not None else {}
