@@ -540,12 +540,10 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: size_t,
     slot: *mut Fmi2FmuState,
 ) -> c_int {
-    with_instance::<M>(c, Function::DeSerializeFmuState, |_| {
+    with_instance::<M>(c, Function::DeSerializeFmuState, |inst| {
         let bytes = slice(bytes as *const u8, size, "serializedState[]")?;
         let s = fmu_state::deserialize::<M>(bytes).map_err(ModelError::error)?;
-        if !s.store().fits(M::table()) {
-            return refuse("the FMU state does not fit this FMU's variables");
-        }
+        inst.check_restored(&s)?;
         store_state::<M>(c, slot, s)
     })
 }

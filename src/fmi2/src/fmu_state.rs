@@ -36,6 +36,12 @@ pub fn serialize<M: Model>(s: &Snapshot<M>) -> Result<Vec<u8>, String> {
     let payload = codec(u64::MAX)
         .serialize(s)
         .map_err(|e| format!("the FMU state could not be serialised: {e}"))?;
+    Ok(seal::<M>(&payload))
+}
+
+/// The blob of a payload: the header of this FMU and this build, the length
+/// and the checksum put in front of it.
+pub fn seal<M: Model>(payload: &[u8]) -> Vec<u8> {
     let guid = M::table().guid.as_bytes();
     let mut out = Vec::with_capacity(40 + guid.len() + payload.len());
     out.extend_from_slice(MAGIC);
@@ -44,9 +50,9 @@ pub fn serialize<M: Model>(s: &Snapshot<M>) -> Result<Vec<u8>, String> {
     out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
     out.extend_from_slice(guid);
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-    out.extend_from_slice(&fnv1a64(&payload).to_le_bytes());
-    out.extend_from_slice(&payload);
-    Ok(out)
+    out.extend_from_slice(&fnv1a64(payload).to_le_bytes());
+    out.extend_from_slice(payload);
+    out
 }
 
 struct Reader<'a> {
@@ -74,7 +80,9 @@ impl<'a> Reader<'a> {
     }
 }
 
-pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
+/// The payload of a blob, once its header says it is a state of this FMU
+/// and this build, complete and intact.
+pub fn open<M: Model>(bytes: &[u8]) -> Result<&[u8], String> {
     let table = M::table();
     let mut r = Reader { bytes, at: 0 };
     if r.take(8, "header")? != MAGIC {
@@ -111,5 +119,14 @@ pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
     if fnv1a64(payload) != checksum {
         return Err("the FMU state is corrupted (checksum mismatch)".into());
     }
-    codec(len).deserialize(payload).map_err(|e| format!("the FMU state could not be read: {e}"))
+    Ok(payload)
+}
+
+/// The snapshot a blob holds. Its header and checksum are checked here; what
+/// it holds is checked by [`crate::instance::Instance::check_restored`].
+pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
+    let payload = open::<M>(bytes)?;
+    codec(payload.len() as u64)
+        .deserialize(payload)
+        .map_err(|e| format!("the FMU state could not be read: {e}"))
 }

@@ -10,8 +10,9 @@ use serde::{Deserialize, Serialize};
 use crate::abi::Status;
 use crate::logger::{to_c_string, Logger};
 use crate::model::{Context, Model, ModelError};
-use crate::state::State;
-use crate::variables::{Causality, SlotValue, Store, VarSpec, VarType};
+use crate::number::Num;
+use crate::state::{Function, State};
+use crate::variables::{Causality, RealVar, SlotValue, Store, VarSpec, VarType};
 
 pub type OpResult = Result<Status, ModelError>;
 
@@ -52,6 +53,34 @@ fn context<'a>(logger: &'a Logger, resources: &'a Option<PathBuf>, start_time: f
 
 fn err<T>(message: impl Into<String>) -> Result<T, ModelError> {
     Err(ModelError::error(message))
+}
+
+/// The Real variables of these causalities whose value is not finite.
+fn non_finite<'a>(table: &'a crate::variables::ModelTable, store: &'a Store, of: &'a [Causality]) -> impl Iterator<Item = (&'static VarSpec, f64)> + 'a {
+    table
+        .variables
+        .iter()
+        .filter(move |v| v.ty == VarType::Real && of.contains(&v.causality))
+        .map(|v| (v, store.real(RealVar(v.slot))))
+        .filter(|(_, x)| !x.is_finite())
+}
+
+/// The layer never returns fmi2OK with a non-finite output or calculated
+/// parameter: after initialization and after every step it looks at all of
+/// them and refuses, naming the first (and counting the others).
+fn check_outputs_finite(table: &crate::variables::ModelTable, store: &Store, what: &str) -> Result<(), ModelError> {
+    let mut bad = non_finite(table, store, &[Causality::Output, Causality::CalculatedParameter]);
+    let Some((v, x)) = bad.next() else { return Ok(()) };
+    let more = match bad.count() {
+        0 => String::new(),
+        n => format!(" (and {n} more)"),
+    };
+    err(format!(
+        "{what} gave a non-finite output: '{}' = {}{more}; the instance is now in state Error: \
+         restore an FMU state saved before (fmi2SetFMUstate) or reset it (fmi2Reset)",
+        v.name,
+        Num(x)
+    ))
 }
 
 impl<M: Model> Instance<M> {
@@ -104,12 +133,14 @@ impl<M: Model> Instance<M> {
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> OpResult {
         if !start.is_finite() {
-            return err(format!("startTime {start} is not a finite number"));
+            return err(format!("startTime {} is not a finite number", Num(start)));
         }
         if let Some(stop) = stop {
             if !stop.is_finite() || stop < start {
                 return err(format!(
-                    "stopTime {stop} must be finite and not before startTime {start}"
+                    "stopTime {} must be finite and not before startTime {}",
+                    Num(stop),
+                    Num(start)
                 ));
             }
         }
@@ -131,6 +162,7 @@ impl<M: Model> Instance<M> {
         self.model.exit_initialization(&mut self.store, self.start_time, &ctx)?;
         self.model.calculate(&mut self.store, &ctx)?;
         self.dirty = false;
+        check_outputs_finite(M::table(), &self.store, "the initialization")?;
         self.state = State::StepComplete;
         Ok(Status::Ok)
     }
@@ -243,24 +275,28 @@ impl<M: Model> Instance<M> {
     fn check_communication_point(&self, t: f64, h: f64) -> Result<(), ModelError> {
         if !t.is_finite() || !h.is_finite() {
             return err(format!(
-                "currentCommunicationPoint {t} and communicationStepSize {h} must be finite"
+                "currentCommunicationPoint {} and communicationStepSize {} must be finite",
+                Num(t),
+                Num(h)
             ));
         }
         if h <= 0.0 {
-            return err(format!("communicationStepSize {h} must be > 0"));
+            return err(format!("communicationStepSize {} must be > 0", Num(h)));
         }
         let tol = 1e-6 * h + 16.0 * f64::EPSILON * t.abs().max(1.0);
         if (t - self.time).abs() > tol {
             return err(format!(
-                "currentCommunicationPoint {t} is not where the instance is ({}); steps must follow each other",
-                self.time
+                "currentCommunicationPoint {} is not where the instance is ({}); steps must follow each other",
+                Num(t),
+                Num(self.time)
             ));
         }
         if let Some(stop) = self.stop_time {
             if t + h > stop + tol {
                 return err(format!(
-                    "step to {} goes past the stopTime {stop} given in fmi2SetupExperiment",
-                    t + h
+                    "step to {} goes past the stopTime {} given in fmi2SetupExperiment",
+                    Num(t + h),
+                    Num(stop)
                 ));
             }
         }
@@ -272,6 +308,15 @@ impl<M: Model> Instance<M> {
         let ctx = context(&self.logger, &self.resources, self.start_time);
         let result = self.model.do_step(&mut self.store, t, h, &ctx);
         self.dirty = true;
+        // The outputs at once, as fmi2GetReal would compute them now (a later
+        // fmi2GetReal reuses them), so that a step which produced a
+        // non-finite output is refused here and not reported as fmi2OK.
+        let result = result.and_then(|()| {
+            self.model.calculate(&mut self.store, &ctx)?;
+            self.dirty = false;
+            let what = format!("the step from t = {} s to {} s", Num(t), Num(t + h));
+            check_outputs_finite(M::table(), &self.store, &what)
+        });
         match result {
             Ok(()) => {
                 self.time = t + h;
@@ -306,6 +351,38 @@ impl<M: Model> Instance<M> {
             model: self.model.clone(),
             dirty: self.dirty,
         }
+    }
+
+    /// A snapshot read by fmi2DeSerializeFMUstate: refused, with the reason,
+    /// unless this instance can continue from it. The layer checks what it
+    /// owns (the state machine, the times, the shape of the value store, the
+    /// parameters and inputs finite, as fmi2SetReal demands); the model
+    /// checks its own part ([`Model::check_restored`]).
+    pub fn check_restored(&self, s: &Snapshot<M>) -> Result<(), ModelError> {
+        let table = M::table();
+        let refuse = |why: String| err(format!("the FMU state cannot be continued from: {why}"));
+        if !s.store.fits(table) {
+            return refuse("it does not fit this FMU's variables".into());
+        }
+        if !Function::GetFmuState.allowed().contains(s.state) {
+            return refuse(format!("it says it was taken in state {}, where no FMU state can be taken", s.state.name()));
+        }
+        let stop = s.stop_time.unwrap_or(s.start_time);
+        for (what, x) in [("time", s.time), ("startTime", s.start_time), ("stopTime", stop)] {
+            if !x.is_finite() {
+                return refuse(format!("its {what} is {}", Num(x)));
+            }
+        }
+        if stop < s.start_time {
+            return refuse(format!("its stopTime {} is before its startTime {}", Num(stop), Num(s.start_time)));
+        }
+        if let Some((v, x)) = non_finite(table, &s.store, &[Causality::Parameter, Causality::Input]).next() {
+            return refuse(format!("variable '{}' is {}, which fmi2SetReal refuses", v.name, Num(x)));
+        }
+        s.model.check_restored(&s.store, &self.context()).map_err(|e| ModelError {
+            status: e.status,
+            message: format!("the FMU state cannot be continued from: {}", e.message),
+        })
     }
 
     pub fn restore(&mut self, s: &Snapshot<M>) -> OpResult {

@@ -6,7 +6,9 @@
 //! - [`entry`]: pointer checks, state-machine checks and `catch_unwind`
 //!   around every call (no panic ever crosses the boundary);
 //! - [`instance`]: each FMI operation as a safe method;
-//! - [`model`]: the trait a model implements, seeing only a value [`Store`].
+//! - [`model`]: the trait a model implements, seeing only a value [`Store`];
+//! - [`number`]: how every message prints a floating-point number;
+//! - [`host`]: an in-process host for a model's own tests.
 //!
 //! Variables come from the modelDescription.xml through `sft-fmi2-codegen`,
 //! so the XML is the one source of truth for names and value references.
@@ -15,9 +17,12 @@ pub mod abi;
 pub mod entry;
 mod export;
 pub mod fmu_state;
+pub mod host;
 pub mod instance;
 pub mod logger;
 pub mod model;
+pub mod number;
+pub mod shape;
 pub mod state;
 pub mod variables;
 
@@ -25,4 +30,5 @@ pub use libc;
 
 pub use abi::Status;
 pub use model::{Context, Model, ModelError};
+pub use number::Num;
 pub use variables::{BoolVar, IntVar, ModelTable, RealVar, Store, StrVar};

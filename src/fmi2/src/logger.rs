@@ -3,7 +3,10 @@
 
 use std::ffi::CString;
 
+use std::borrow::Cow;
+
 use crate::abi::{Fmi2CallbackFunctions, Status};
+use crate::number::Num;
 
 /// The categories every FMU of this project declares, in this order, in
 /// `<LogCategories>`; a model may declare more after them.
@@ -98,6 +101,7 @@ impl Logger {
             return;
         };
         let category = to_c_string(category);
+        let message = &*compact_numbers(message);
         let message_c = to_c_string(message);
         // The format is the message with every '%' doubled: it holds no
         // conversion, so a printf-style host prints it exactly and never
@@ -132,8 +136,60 @@ impl Logger {
     }
 }
 
+/// More digits in a row than any number this project prints through
+/// [`Num`] (17 significant digits after at most three leading zeros).
+const LONGEST_NUMBER: usize = 20;
+
+/// Every number in `message` written with more than [`LONGEST_NUMBER`]
+/// digits (a float printed with plain `{}` somewhere: 1e300 as 301 digits)
+/// rewritten through [`Num`]: the same value, short. Messages should use
+/// `Num` themselves; this keeps the host's log readable when one does not.
+pub fn compact_numbers(message: &str) -> Cow<'_, str> {
+    let bytes = message.as_bytes();
+    let is_num = |b: u8| b.is_ascii_digit() || b == b'.';
+    let mut out = String::new();
+    let (mut copied, mut i) = (0, 0);
+    while i < bytes.len() {
+        if !bytes[i].is_ascii_digit() {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < bytes.len() && is_num(bytes[i]) {
+            i += 1;
+        }
+        let token = message[start..i].trim_end_matches('.');
+        let digits = token.bytes().filter(u8::is_ascii_digit).count();
+        if let (true, Ok(x)) = (digits > LONGEST_NUMBER, token.parse::<f64>()) {
+            out.push_str(&message[copied..start]);
+            out.push_str(&Num(x).to_string());
+            copied = start + token.len();
+        }
+    }
+    if copied == 0 {
+        return Cow::Borrowed(message);
+    }
+    out.push_str(&message[copied..]);
+    Cow::Owned(out)
+}
+
 /// A C string from any Rust string: interior NULs (which C cannot carry)
 /// become '?' instead of truncating or failing.
 pub fn to_c_string(s: &str) -> CString {
     CString::new(s.replace('\0', "?")).expect("NULs were replaced")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::compact_numbers;
+
+    #[test]
+    fn long_numbers_are_shortened_and_others_left_alone() {
+        let huge = format!("h = {} s, n = {}", 1e300, -1e25);
+        assert_eq!(compact_numbers(&huge), "h = 1e300 s, n = -1e25");
+        let tiny = format!("x = {}.", 5e-324);
+        assert_eq!(compact_numbers(&tiny), "x = 5e-324.");
+        let plain = "t = 0.017792079087165805 s, vr 12, GUID {3f18dc0a-3c67}, u64 18446744073709551615";
+        assert_eq!(compact_numbers(plain), plain);
+    }
 }

@@ -6,6 +6,7 @@ use serde::Serialize;
 
 use crate::abi::Status;
 use crate::logger::Logger;
+use crate::number::Num;
 use crate::variables::{ModelTable, Store};
 
 /// A failure the model reports; the layer turns it into a status and a
@@ -85,6 +86,15 @@ pub trait Model: Sized + Clone + Serialize + DeserializeOwned + 'static {
 
     /// Rebuild whatever serde skipped, after a state was restored.
     fn after_restore(&mut self) {}
+
+    /// A model state read by fmi2DeSerializeFMUstate, its blob's header and
+    /// checksum already checked: refuse it, naming what is wrong, unless this
+    /// build can continue from it. The parameters it holds are validated as
+    /// at initialisation (the same code), its dynamic state against them
+    /// ([`crate::shape::check_like`]). `store` is the state's value store.
+    fn check_restored(&self, _store: &Store, _ctx: &Context) -> Result<(), ModelError> {
+        Ok(())
+    }
 }
 
 /// Parameter magnitudes every model of this project accepts: far beyond any
@@ -106,7 +116,7 @@ pub fn check_parameter_magnitudes(table: &ModelTable, store: &Store) -> Result<(
         if x != 0.0 && !(lo..=hi).contains(&x) {
             return Err(ModelError::invalid(
                 v.name,
-                format!("is {:e}; this FMU accepts magnitudes from {lo:e} to {hi:e} (or 0)", store.real(RealVar(v.slot))),
+                format!("is {}; this FMU accepts magnitudes from {} to {} (or 0)", Num(store.real(RealVar(v.slot))), Num(lo), Num(hi)),
             ));
         }
     }
@@ -120,8 +130,12 @@ pub fn check_substeps(h: f64, max_substep: f64) -> Result<(), ModelError> {
     let n = h / max_substep;
     if n > MAX {
         return Err(ModelError::error(format!(
-            "communicationStepSize {h} s would take {n:.3e} internal steps of solver.max_substep = {max_substep} s; \
-             at most {MAX:e} per communication step"
+            "communicationStepSize {} s would take {} internal steps of solver.max_substep = {} s; \
+             at most {} per communication step",
+            Num(h),
+            Num(n.ceil()),
+            Num(max_substep),
+            Num(MAX)
         )));
     }
     Ok(())

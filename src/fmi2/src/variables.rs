@@ -265,7 +265,7 @@ impl SlotValue for f64 {
         if self.is_finite() {
             Ok(())
         } else {
-            Err(format!("value {self} for '{}' (vr {}) is not a finite number", v.name, v.vr))
+            Err(format!("value {} for '{}' (vr {}) is not a finite number", crate::Num(*self), v.name, v.vr))
         }
     }
 }

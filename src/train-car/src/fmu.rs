@@ -3,7 +3,7 @@
 //! No physics here.
 
 use serde::{Deserialize, Serialize};
-use sft_fmi2::{Context, Model, ModelError, ModelTable, Store};
+use sft_fmi2::{Context, Model, ModelError, ModelTable, Num, Store};
 use sft_track::Irregularity;
 
 use crate::vehicle::{self, ParamError, RailInput, Vehicle, VehicleModel, VehicleParams};
@@ -18,9 +18,21 @@ pub struct TrainCar {
     /// Built at fmi2ExitInitializationMode; before that, outputs come from
     /// a vehicle built on the fly from the current parameters.
     vehicle: Option<Vehicle>,
+    /// Contact was lost at a communication point before the last one.
     contact_lost_latched: bool,
+    /// Contact is lost in the outputs as last computed. It joins the latch
+    /// when the next step starts, so the latch counts what the master saw
+    /// before each step, however often the outputs are computed in between
+    /// (the layer computes them right after every step as well).
+    contact_lost_now: bool,
     /// Parameter revision the calculated parameters were computed for.
     calculated_for: Option<u64>,
+}
+
+impl TrainCar {
+    fn fresh() -> TrainCar {
+        TrainCar { vehicle: None, contact_lost_latched: false, contact_lost_now: false, calculated_for: None }
+    }
 }
 
 fn invalid(e: ParamError) -> ModelError {
@@ -71,7 +83,7 @@ fn parameters(s: &Store, t0: f64) -> Result<VehicleParams, ModelError> {
             (SUSPENSION_ZETA_S2_TARGET, "suspension.zeta_s2_target"),
         ] {
             if s.real(var) < 0.0 {
-                return Err(ModelError::invalid(zeta, format!("is {}; a damping ratio must be >= 0", s.real(var))));
+                return Err(ModelError::invalid(zeta, format!("is {}; a damping ratio must be >= 0", Num(s.real(var)))));
             }
         }
         (p.c_s1, p.c_s2) =
@@ -127,14 +139,15 @@ fn write_outputs(s: &mut Store, o: &vehicle::VehicleOutputs) {
 }
 
 impl Model for TrainCar {
-    const STATE_VERSION: u32 = 1;
+    /// 2: `contact_lost_now` added.
+    const STATE_VERSION: u32 = 2;
 
     fn table() -> &'static ModelTable {
         &md::TABLE
     }
 
     fn instantiate(_: &Store, _: &Context) -> Result<Self, ModelError> {
-        Ok(TrainCar { vehicle: None, contact_lost_latched: false, calculated_for: None })
+        Ok(TrainCar::fresh())
     }
 
     fn calculate(&mut self, s: &mut Store, ctx: &Context) -> Result<(), ModelError> {
@@ -153,15 +166,16 @@ impl Model for TrainCar {
                 v.outputs(&rail)
             }
         };
-        if outputs.contact_lost && !self.contact_lost_latched && self.vehicle.is_some() {
+        let lost = outputs.contact_lost && self.vehicle.is_some();
+        if lost && !self.contact_lost_latched && !self.contact_lost_now {
             ctx.event(&format!(
                 "wheel contact lost at t = {:.6} s (a wheel force on the rail is zero or below)",
-                self.vehicle.as_ref().map(|v| v.time()).unwrap_or(0.0)
+                Num(self.vehicle.as_ref().map(|v| v.time()).unwrap_or(0.0))
             ));
         }
-        self.contact_lost_latched |= outputs.contact_lost && self.vehicle.is_some();
+        self.contact_lost_now = lost;
         write_outputs(s, &outputs);
-        s.set_boolean(CONTACT_LOST_LATCHED, self.contact_lost_latched);
+        s.set_boolean(CONTACT_LOST_LATCHED, self.contact_lost_latched || lost);
         Ok(())
     }
 
@@ -172,10 +186,11 @@ impl Model for TrainCar {
         v.equilibrate(t0, &rail(s));
         ctx.event(&format!(
             "initialized in static equilibrium: static wheel load {:.1} N",
-            vehicle::static_wheel_load(v.params())
+            Num(vehicle::static_wheel_load(v.params()))
         ));
         self.vehicle = Some(v);
         self.contact_lost_latched = false;
+        self.contact_lost_now = false;
         Ok(())
     }
 
@@ -184,7 +199,21 @@ impl Model for TrainCar {
         let v = self.vehicle.as_mut().ok_or_else(|| ModelError::error("the car is not initialized"))?;
         sft_fmi2::model::check_substeps(h, v.params().max_substep)?;
         v.step(t, h, &rail);
+        self.contact_lost_latched |= self.contact_lost_now;
         Ok(())
+    }
+
+    /// The car's parameters through [`Vehicle::new`], as at initialization;
+    /// the whole state against a car built from them.
+    fn check_restored(&self, store: &Store, _: &Context) -> Result<(), ModelError> {
+        let Some(v) = &self.vehicle else {
+            return Ok(()); // not initialized: fmi2ExitInitializationMode validates
+        };
+        sft_fmi2::model::check_parameter_magnitudes(&md::TABLE, store)?;
+        let mut reference = Vehicle::new(v.params().clone()).map_err(invalid)?;
+        reference.equilibrate(0.0, &RailInput::default());
+        let reference = TrainCar { vehicle: Some(reference), calculated_for: self.calculated_for, ..TrainCar::fresh() };
+        sft_fmi2::shape::check_like(self, &reference, &[]).map_err(ModelError::error)
     }
 }
 

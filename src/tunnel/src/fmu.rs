@@ -8,7 +8,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 use sft_fmi2::variables::{Causality, VarType};
-use sft_fmi2::{BoolVar, Context, IntVar, Model, ModelError, ModelTable, RealVar, Store, StrVar};
+use sft_fmi2::{BoolVar, Context, IntVar, Model, ModelError, ModelTable, Num, RealVar, Store, StrVar};
 
 use crate::{ContactInput, ParamError, Tunnel, TunnelParams};
 
@@ -99,13 +99,16 @@ fn read_resource(file: &str, resources: Option<&Path>) -> Result<String, ModelEr
         .map_err(|e| ModelError::invalid(name, format!("names '{}', which cannot be read: {e}", path.display())))
 }
 
+/// contact[k+1].track, refused unless it is 1 or 2.
+fn track(k: usize, t: i32) -> Result<u8, ModelError> {
+    match t {
+        1 | 2 => Ok(t as u8),
+        t => Err(ModelError::invalid(&format!("contact[{}].track", k + 1), format!("is {t}; it must be 1 or 2"))),
+    }
+}
+
 fn tracks(s: &Store) -> Result<Vec<u8>, ModelError> {
-    (0..CONTACTS)
-        .map(|k| match s.integer(CONTACT_TRACK[k]) {
-            t @ (1 | 2) => Ok(t as u8),
-            t => Err(ModelError::invalid(&format!("contact[{}].track", k + 1), format!("is {t}; it must be 1 or 2"))),
-        })
-        .collect()
+    (0..CONTACTS).map(|k| track(k, s.integer(CONTACT_TRACK[k]))).collect()
 }
 
 fn read_contacts(s: &Store, tracks: &[u8], out: &mut [ContactInput]) {
@@ -193,7 +196,8 @@ fn check_finite(t: &Tunnel) -> Result<(), ModelError> {
     ] {
         if !x.is_finite() {
             return Err(ModelError::error(format!(
-                "the parameters give a {what} of {x}: check the section, water and environment parameters"
+                "the parameters give a {what} of {}: check the section, water and environment parameters",
+                Num(x)
             )));
         }
     }
@@ -258,18 +262,49 @@ fn write_responses(s: &mut Store, t: &Tunnel) {
     s.set_boolean(CABLES_SLACK_EVER, c.slack_ever);
 }
 
+/// The tunnel of validated parameters, refused unless this FMU can report
+/// it: the one path from parameters to a tunnel, at initialization and when
+/// a deserialised state is checked.
+fn build_tunnel(p: TunnelParams) -> Result<Tunnel, ModelError> {
+    if p.profile_n_points != PROFILE_POINTS as i32 {
+        return Err(ModelError::invalid(
+            "profile_n_points",
+            format!("is {}; this FMU reports exactly {PROFILE_POINTS} profile stations", p.profile_n_points),
+        ));
+    }
+    let t = Tunnel::new(p).map_err(invalid)?;
+    check_finite(&t)?;
+    if t.monitors().len() != MONITORS {
+        return Err(ModelError::invalid(
+            "monitors.x",
+            format!("gives {} positions; this FMU reports exactly {MONITORS}", t.monitors().len()),
+        ));
+    }
+    Ok(t)
+}
+
+/// Integer fields of a state that change as it runs (everything else
+/// integer is a dimension or a setting, equal to the reference's).
+const FREE_INTEGERS: [&str; 4] =
+    ["tracks", "contacts.track", "tunnel.state.last_contacts.track", "tunnel.state.steps"];
+
 impl TunnelFmu {
+    fn fresh() -> TunnelFmu {
+        TunnelFmu {
+            tunnel: None,
+            built_for: None,
+            initialized: false,
+            contacts: vec![ContactInput::default(); CONTACTS],
+            stepped_x: vec![f64::NAN; CONTACTS],
+            slack_reported: false,
+            tracks: vec![1; CONTACTS],
+        }
+    }
+
     /// The tunnel for the current parameters, built once per parameter change.
     fn tunnel_for(&mut self, s: &Store, resources: Option<&Path>) -> Result<&mut Tunnel, ModelError> {
         if self.built_for != Some(s.parameter_revision()) || self.tunnel.is_none() {
-            let t = Tunnel::new(parameters(s, resources)?).map_err(invalid)?;
-            check_finite(&t)?;
-            if t.monitors().len() != MONITORS {
-                return Err(ModelError::invalid(
-                    "monitors.x",
-                    format!("gives {} positions; this FMU reports exactly {MONITORS}", t.monitors().len()),
-                ));
-            }
+            let t = build_tunnel(parameters(s, resources)?)?;
             self.tunnel = Some(t);
             self.built_for = Some(s.parameter_revision());
             self.initialized = false;
@@ -306,15 +341,7 @@ impl Model for TunnelFmu {
     }
 
     fn instantiate(_: &Store, _: &Context) -> Result<Self, ModelError> {
-        Ok(TunnelFmu {
-            tunnel: None,
-            built_for: None,
-            initialized: false,
-            contacts: vec![ContactInput::default(); CONTACTS],
-            stepped_x: vec![f64::NAN; CONTACTS],
-            slack_reported: false,
-            tracks: vec![1; CONTACTS],
-        })
+        Ok(TunnelFmu::fresh())
     }
 
     fn calculate(&mut self, s: &mut Store, ctx: &Context) -> Result<(), ModelError> {
@@ -332,7 +359,7 @@ impl Model for TunnelFmu {
         let t = self.tunnel.as_ref().expect("built");
         write_responses(s, t);
         if t.cables().slack && !self.slack_reported && self.initialized {
-            ctx.warn(&format!("a cable is slack at t = {:.4} s (tension {:.0} N)", t.time(), t.cables().min_tension));
+            ctx.warn(&format!("a cable is slack at t = {:.4} s (tension {:.0} N)", Num(t.time()), Num(t.cables().min_tension)));
             self.slack_reported = true;
         }
         Ok(())
@@ -348,8 +375,8 @@ impl Model for TunnelFmu {
         let c = t.calculated();
         ctx.event(&format!(
             "initialized: static heave at midspan {:.4} m, first heave frequency {:.4} Hz (wet), {}",
-            c.static_heave_midspan,
-            c.freq_z_wet.first().copied().unwrap_or(f64::NAN),
+            Num(c.static_heave_midspan),
+            Num(c.freq_z_wet.first().copied().unwrap_or(f64::NAN)),
             c.linear_algebra
         ));
         if !c.morison_valid {
@@ -377,6 +404,30 @@ impl Model for TunnelFmu {
         if let Some(t) = self.tunnel.as_mut() {
             t.rebuild_caches();
         }
+    }
+
+    /// The tunnel's parameters through [`build_tunnel`], as at
+    /// initialization; the whole state against a state built from them.
+    fn check_restored(&self, store: &Store, _: &Context) -> Result<(), ModelError> {
+        let Some(t) = &self.tunnel else {
+            return Ok(()); // nothing built yet: fmi2ExitInitializationMode validates
+        };
+        if self.initialized {
+            sft_fmi2::model::check_parameter_magnitudes(&md::TABLE, store)?;
+        }
+        for (k, t) in self.tracks.iter().enumerate() {
+            track(k, *t as i32)?;
+        }
+        let mut reference = build_tunnel(t.params().clone())?;
+        let at_rest = ContactInput { track: 1, ..ContactInput::default() };
+        reference.initialize(0.0, &[at_rest; CONTACTS]);
+        let reference = TunnelFmu {
+            tunnel: Some(reference),
+            built_for: self.built_for,
+            initialized: self.initialized,
+            ..TunnelFmu::fresh()
+        };
+        sft_fmi2::shape::check_like(self, &reference, &FREE_INTEGERS).map_err(ModelError::error)
     }
 }
 

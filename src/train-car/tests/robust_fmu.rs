@@ -1,0 +1,58 @@
+//! SftTrainCar against mutated FMU states and hostile inputs (the properties
+//! are in sft-fmi2's tests/support/robust.rs, shared with SftTunnel).
+
+#[path = "../../fmi2/tests/support/robust.rs"]
+mod robust;
+
+use robust::Case;
+use sft_train_car::fmu::TrainCar;
+
+/// The 6-DOF car at 60 m/s over a periodic irregularity, the rail bouncing.
+fn case() -> Case {
+    let held = (1..=4).flat_map(|k| [(format!("wheel[{k}].z"), 1e-3), (format!("wheel[{k}].vz"), 1e-2)]).collect();
+    let inputs = (1..=4).flat_map(|k| ["z", "vz", "y", "vy"].map(|q| format!("wheel[{k}].{q}"))).collect();
+    Case {
+        reals: &[("speed", 60.0), ("irregularity.amplitude", 0.01), ("irregularity.wavelength", 30.0)],
+        integers: &[("vehicle_model", 4), ("irregularity.kind", 1)],
+        held,
+        inputs,
+        h: 1e-3,
+        warmup_steps: 50,
+        long_step: 10.0,
+    }
+}
+
+#[test]
+fn a_mutated_state_is_refused_or_steps_to_finite_outputs() {
+    robust::mutated_states::<TrainCar>(&case(), 21, 256);
+}
+
+#[test]
+fn hostile_inputs_and_step_sizes_never_give_ok_with_a_non_finite_output() {
+    robust::hostile_inputs::<TrainCar>(&case(), 22, 256);
+}
+
+/// A state whose checksum is right but whose car has a negative wheel mass:
+/// refused with the message initialization gives, instead of stepping with
+/// non-finite values.
+#[test]
+fn a_state_with_a_refused_parameter_is_refused_as_at_initialization() {
+    let case = case();
+    let blob = robust::edited::<TrainCar>(&robust::base_blob::<TrainCar>(&case), |v| {
+        v["model"]["vehicle"]["params"]["m_w"] = (-1500.0).into();
+    });
+    let (st, message) = robust::load_and_step::<TrainCar>(&case, &blob);
+    println!("{st}: {message}");
+    assert_eq!(st, 3, "{message}");
+    assert!(message.contains("fmi2DeSerializeFMUstate") && message.contains("'car.m_w'"), "{message}");
+}
+
+/// `wheel[1].vz = 1e300` and a long step gave fmi2OK with
+/// `wheel[1].Fz = -inf`; now fmi2Error naming the output.
+#[test]
+fn a_step_to_a_non_finite_output_is_an_error_naming_it() {
+    let (st, message) = robust::step_with::<TrainCar>(&case(), &[("wheel[1].vz", 1e300)], 100.0);
+    println!("{st}: {message}");
+    assert_eq!(st, 3, "{message}");
+    assert!(message.contains("fmi2DoStep") && message.contains("non-finite output: 'wheel["), "{message}");
+}
