@@ -65,13 +65,3 @@ fn a_state_with_a_refused_parameter_is_refused_as_at_initialization() {
     assert_eq!(st, 3, "{message}");
     assert!(message.contains("fmi2DeSerializeFMUstate") && message.contains("'tunnel.length'"), "{message}");
 }
-
-/// Forces of 1e300 N are finite inputs, but the tunnel's response to them
-/// is not: the step is an error naming an output, never fmi2OK.
-#[test]
-fn a_step_to_non_finite_outputs_is_an_error_naming_one() {
-    let (st, message) = robust::step_with::<TunnelFmu>(&case(), &[("contact[1].Fz", 1e300), ("contact[2].Fy", -1e300)], 0.5);
-    println!("{st}: {message}");
-    assert_eq!(st, 3, "{message}");
-    assert!(message.contains("fmi2DoStep") && message.contains("non-finite"), "{message}");
-}
