@@ -12,7 +12,7 @@ use crate::logger::{to_c_string, Logger};
 use crate::model::{Context, Model, ModelError};
 use crate::number::Num;
 use crate::state::{Function, State};
-use crate::variables::{Causality, RealVar, SlotValue, Store, VarSpec, VarType};
+use crate::variables::{Causality, ModelTable, RealVar, SlotValue, Store, VarSpec, VarType};
 
 pub type OpResult = Result<Status, ModelError>;
 
@@ -56,7 +56,11 @@ fn err<T>(message: impl Into<String>) -> Result<T, ModelError> {
 }
 
 /// The Real variables of these causalities whose value is not finite.
-fn non_finite<'a>(table: &'a crate::variables::ModelTable, store: &'a Store, of: &'a [Causality]) -> impl Iterator<Item = (&'static VarSpec, f64)> + 'a {
+fn non_finite<'a>(
+    table: &'a ModelTable,
+    store: &'a Store,
+    of: &'a [Causality],
+) -> impl Iterator<Item = (&'static VarSpec, f64)> + 'a {
     table
         .variables
         .iter()
@@ -68,7 +72,7 @@ fn non_finite<'a>(table: &'a crate::variables::ModelTable, store: &'a Store, of:
 /// The layer never returns fmi2OK with a non-finite output or calculated
 /// parameter: after initialization and after every step it looks at all of
 /// them and refuses, naming the first (and counting the others).
-fn check_outputs_finite(table: &crate::variables::ModelTable, store: &Store, what: &str) -> Result<(), ModelError> {
+fn check_outputs_finite(table: &ModelTable, store: &Store, what: &str) -> Result<(), ModelError> {
     let mut bad = non_finite(table, store, &[Causality::Output, Causality::CalculatedParameter]);
     let Some((v, x)) = bad.next() else { return Ok(()) };
     let more = match bad.count() {
