@@ -209,7 +209,10 @@ impl Model for TrainCar {
         let Some(v) = &self.vehicle else {
             return Ok(()); // not initialized: fmi2ExitInitializationMode validates
         };
+        // The state's own parameters as fmi2ExitInitializationMode checked
+        // them, then the car built from them.
         sft_fmi2::model::check_parameter_magnitudes(&md::TABLE, store)?;
+        parameters(store, 0.0)?;
         let mut reference = Vehicle::new(v.params().clone()).map_err(invalid)?;
         reference.equilibrate(0.0, &RailInput::default());
         let reference = TrainCar { vehicle: Some(reference), calculated_for: self.calculated_for, ..TrainCar::fresh() };
