@@ -31,7 +31,7 @@ import struct
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
-from ctypes import byref, c_char, c_double, c_int, c_size_t, c_void_p
+from ctypes import byref, c_char, c_size_t, c_void_p
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
