@@ -3,6 +3,15 @@
 //! this model, the state against the function's mask, raw pointers and
 //! counts are turned into slices, and the body runs inside `catch_unwind`,
 //! so neither a bad argument nor a panic can crash the host.
+//!
+//! # Safety
+//! Every `pub unsafe fn` here takes the raw arguments of one FMI 2.0 function
+//! (FMI 2.0 section 2.1) and makes no other demand: the component and FMU-state
+//! pointers may be anything (they are looked up in the registry of live ones
+//! before use), array pointers may be NULL (refused when their count is not 0),
+//! strings must be NUL-terminated or NULL. What the caller must still guarantee
+//! is what FMI 2.0 asks of a host: an array pointer that is not NULL points to at
+//! least as many elements as its count says, and nothing is freed during the call.
 
 use std::any::{Any, TypeId};
 use std::collections::BTreeMap;
@@ -321,6 +330,9 @@ pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
     }));
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn set_debug_logging<M: Model>(
     c: Fmi2Component,
     on: Fmi2Boolean,
@@ -340,6 +352,9 @@ pub unsafe fn set_debug_logging<M: Model>(
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn setup_experiment<M: Model>(
     c: Fmi2Component,
     _tolerance_defined: Fmi2Boolean,
@@ -353,22 +368,37 @@ pub unsafe fn setup_experiment<M: Model>(
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn enter_initialization_mode<M: Model>(c: Fmi2Component) -> c_int {
     with_instance::<M>(c, Function::EnterInitializationMode, |i| i.enter_initialization_mode())
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn exit_initialization_mode<M: Model>(c: Fmi2Component) -> c_int {
     with_instance::<M>(c, Function::ExitInitializationMode, |i| i.exit_initialization_mode())
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn terminate<M: Model>(c: Fmi2Component) -> c_int {
     with_instance::<M>(c, Function::Terminate, |i| i.terminate())
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn reset<M: Model>(c: Fmi2Component) -> c_int {
     with_instance::<M>(c, Function::Reset, |i| i.reset())
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn get_real<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, out: *mut f64) -> c_int {
     with_instance::<M>(c, Function::GetReal, |inst| {
         let vrs = slice(vr, n, "vr[]")?;
@@ -377,6 +407,9 @@ pub unsafe fn get_real<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, ou
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn get_integer<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, out: *mut c_int) -> c_int {
     with_instance::<M>(c, Function::GetInteger, |inst| {
         let vrs = slice(vr, n, "vr[]")?;
@@ -385,6 +418,9 @@ pub unsafe fn get_integer<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t,
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn get_boolean<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, out: *mut c_int) -> c_int {
     with_instance::<M>(c, Function::GetBoolean, |inst| {
         let vrs = slice(vr, n, "vr[]")?;
@@ -398,6 +434,9 @@ pub unsafe fn get_boolean<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t,
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn get_string<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, out: *mut Fmi2String) -> c_int {
     with_instance::<M>(c, Function::GetString, |inst| {
         let vrs = slice(vr, n, "vr[]")?;
@@ -408,18 +447,27 @@ pub unsafe fn get_string<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, 
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn set_real<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, values: *const f64) -> c_int {
     with_instance::<M>(c, Function::SetReal, |inst| {
         inst.set_values(slice(vr, n, "vr[]")?, slice(values, n, "value[]")?)
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn set_integer<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, values: *const c_int) -> c_int {
     with_instance::<M>(c, Function::SetInteger, |inst| {
         inst.set_values(slice(vr, n, "vr[]")?, slice(values, n, "value[]")?)
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn set_boolean<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, values: *const c_int) -> c_int {
     with_instance::<M>(c, Function::SetBoolean, |inst| {
         let values: Vec<bool> = slice(values, n, "value[]")?.iter().map(|v| *v != 0).collect();
@@ -427,6 +475,9 @@ pub unsafe fn set_boolean<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t,
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn set_string<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, values: *const Fmi2String) -> c_int {
     with_instance::<M>(c, Function::SetString, |inst| {
         let raw = slice(values, n, "value[]")?;
@@ -441,10 +492,16 @@ pub unsafe fn set_string<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, 
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn do_step<M: Model>(c: Fmi2Component, t: f64, h: f64, _no_prior: Fmi2Boolean) -> c_int {
     with_instance::<M>(c, Function::DoStep, |inst| inst.do_step(t, h))
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn cancel_step<M: Model>(c: Fmi2Component) -> c_int {
     // Legal only while a step is in progress, which never happens here.
     with_instance::<M>(c, Function::CancelStep, |_| refuse("no asynchronous step to cancel"))
@@ -481,14 +538,23 @@ unsafe fn snapshot_ref<'a, M: Model>(s: Fmi2FmuState) -> Result<&'a Snapshot<M>,
     }
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, slot: *mut Fmi2FmuState) -> c_int {
     with_instance::<M>(c, Function::GetFmuState, |inst| store_state::<M>(c, slot, inst.snapshot()))
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, s: Fmi2FmuState) -> c_int {
     with_instance::<M>(c, Function::SetFmuState, |inst| inst.restore(snapshot_ref::<M>(s)?))
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, slot: *mut Fmi2FmuState) -> c_int {
     with_instance::<M>(c, Function::FreeFmuState, |_| {
         // The standard: "If a null pointer is provided, the call is ignored."
@@ -508,6 +574,9 @@ pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, slot: *mut Fmi2FmuState
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn serialized_fmu_state_size<M: Model>(c: Fmi2Component, s: Fmi2FmuState, size: *mut size_t) -> c_int {
     with_instance::<M>(c, Function::SerializedFmuStateSize, |_| {
         if size.is_null() {
@@ -519,6 +588,9 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: Fmi2Component, s: Fmi2FmuSt
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn serialize_fmu_state<M: Model>(c: Fmi2Component, s: Fmi2FmuState, out: *mut Fmi2Byte, size: size_t) -> c_int {
     with_instance::<M>(c, Function::SerializeFmuState, |_| {
         let bytes = fmu_state::serialize(snapshot_ref::<M>(s)?).map_err(ModelError::error)?;
@@ -534,40 +606,53 @@ pub unsafe fn serialize_fmu_state<M: Model>(c: Fmi2Component, s: Fmi2FmuState, o
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn deserialize_fmu_state<M: Model>(
     c: Fmi2Component,
     bytes: *const Fmi2Byte,
     size: size_t,
     slot: *mut Fmi2FmuState,
 ) -> c_int {
-    with_instance::<M>(c, Function::DeSerializeFmuState, |_| {
+    with_instance::<M>(c, Function::DeSerializeFmuState, |inst| {
         let bytes = slice(bytes as *const u8, size, "serializedState[]")?;
         let s = fmu_state::deserialize::<M>(bytes).map_err(ModelError::error)?;
-        if !s.store().fits(M::table()) {
-            return refuse("the FMU state does not fit this FMU's variables");
-        }
+        inst.check_restored(&s)?;
         store_state::<M>(c, slot, s)
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn get_directional_derivative<M: Model>(c: Fmi2Component) -> c_int {
     with_instance::<M>(c, Function::GetDirectionalDerivative, |_| {
         refuse("not supported: this FMU declares providesDirectionalDerivative=\"false\"")
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn set_real_input_derivatives<M: Model>(c: Fmi2Component) -> c_int {
     with_instance::<M>(c, Function::SetRealInputDerivatives, |_| {
         refuse("not supported: this FMU declares canInterpolateInputs=\"false\"; it holds each input with the rate given in its paired input (interface.md)")
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn get_real_output_derivatives<M: Model>(c: Fmi2Component) -> c_int {
     with_instance::<M>(c, Function::GetRealOutputDerivatives, |_| {
         refuse("not supported: this FMU declares maxOutputDerivativeOrder=\"0\"")
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn get_status<M: Model>(c: Fmi2Component, kind: c_int, value: *mut c_int) -> c_int {
     with_instance::<M>(c, Function::GetStatus, |inst| {
         check_kind(kind)?;
@@ -584,6 +669,9 @@ pub unsafe fn get_status<M: Model>(c: Fmi2Component, kind: c_int, value: *mut c_
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn get_real_status<M: Model>(c: Fmi2Component, kind: c_int, value: *mut f64) -> c_int {
     with_instance::<M>(c, Function::GetRealStatus, |inst| {
         check_kind(kind)?;
@@ -600,6 +688,9 @@ pub unsafe fn get_real_status<M: Model>(c: Fmi2Component, kind: c_int, value: *m
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn get_integer_status<M: Model>(c: Fmi2Component, kind: c_int, value: *mut c_int) -> c_int {
     with_instance::<M>(c, Function::GetIntegerStatus, |_| {
         check_kind(kind)?;
@@ -610,6 +701,9 @@ pub unsafe fn get_integer_status<M: Model>(c: Fmi2Component, kind: c_int, value:
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn get_boolean_status<M: Model>(c: Fmi2Component, kind: c_int, value: *mut c_int) -> c_int {
     with_instance::<M>(c, Function::GetBooleanStatus, |_| {
         check_kind(kind)?;
@@ -627,6 +721,9 @@ pub unsafe fn get_boolean_status<M: Model>(c: Fmi2Component, kind: c_int, value:
     })
 }
 
+/// # Safety
+/// Called by the exported FMI function of the same name with the host's
+/// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn get_string_status<M: Model>(c: Fmi2Component, kind: c_int, value: *mut Fmi2String) -> c_int {
     with_instance::<M>(c, Function::GetStringStatus, |_| {
         check_kind(kind)?;

@@ -30,15 +30,10 @@ impl Range {
     }
 }
 
-/// `x` in a few characters: plain between 1e-4 and 1e7, `{:e}` outside
-/// (never the 300 digits `{}` gives for 1e300).
+/// A number as messages write it: the project's one number format
+/// ([`Num`](crate::number::Num)).
 pub fn short(x: f64) -> String {
-    let a = x.abs();
-    if a == 0.0 || !a.is_finite() || (1e-4..1e7).contains(&a) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
+    crate::number::Num(x).to_string()
 }
 
 /// The adjacent double, away from zero's side given by `up`.
