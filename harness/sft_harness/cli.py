@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -116,16 +117,181 @@ def _rigid_track(a: argparse.Namespace) -> int:
     return 0
 
 
-def _study(a: argparse.Namespace) -> int:
-    from . import study
+STUDY_EXAMPLES = """
+examples:
+  sft study run load_cases                 the default study: Table 6.1's eight load cases at
+                                           50 and 100 m/s (+ references), then its report
+  sft study run all                        every study of the thesis and beyond, then the suite
+                                           report results/report.html
+  sft study run all --reduced              the same, reduced (few cases, short: CI)
+  sft study run load_cases --jobs 2 --out results/lc
+  sft study run smoke --out /tmp/smoke     the tiny CI study (2 cases, short)
+  sft study run my-study.toml              a study file of your own
+  sft study run load_cases --scheduler tcp://10.0.0.5:8786
+                                           on the workers of a dask cluster
+  sft study report results/load_cases      (re)write report.md and report.html
+  sft study show load_cases                list the cases without running them
+  sft study list                           the shipped studies
 
-    return study.main(a.args)
+Rerunning a study skips the cases that finished with the same configuration and redoes
+the rest (failed, interrupted, changed); --force reruns everything.
+"""
 
 
-def _report(a: argparse.Namespace) -> int:
-    from . import study
+def _study_run(a: argparse.Namespace) -> int:
+    """``sft study run``: the runner, then (unless told not to) the report."""
+    from . import suite
+    from .config import ConfigError
+    from .study_definition import StudyError, load_study, reduced
+    from .study_runner import default_out, run_study
 
-    return study.main(["report", *a.args])
+    if a.jobs is not None and a.jobs < 1:
+        print("study run: --jobs must be >= 1", file=sys.stderr)
+        return 2
+    if a.study == suite.NAME:  # every study of the suite, then the suite report
+        return suite.cmd_run(a)
+    try:
+        st = load_study(a.study)
+    except (StudyError, ConfigError) as e:
+        print(f"study run: {e}", file=sys.stderr)
+        return 2
+    if a.reduced:
+        st = reduced(st)
+    out = a.out or default_out(st)
+    if a.scheduler and a.jobs:
+        print("study run: --jobs is for the local process pool; on a dask cluster (--scheduler) the cases"
+              " run on every thread of its workers", file=sys.stderr)
+        return 2
+    where = f"on the dask cluster at {a.scheduler}" if a.scheduler else f"with {a.jobs or os.cpu_count()} worker(s)"
+    print(f"study {st.name}: {len(st.cases)} cases into {out} {where}", file=sys.stderr)
+    try:
+        res = run_study(st, out, jobs=a.jobs, progress=not a.quiet, force=a.force,
+                        plots=False if a.no_plots else None, scheduler=a.scheduler)
+    except StudyError as e:  # cluster.ClusterError: the scheduler cannot be reached or used
+        print(f"study run: {e}", file=sys.stderr)
+        return 2
+    print(f"study {st.name}: {len(res.ran)} run, {len(res.skipped)} kept, {len(res.failed)} failed"
+          f" in {res.wall_s:.1f} s; summary {res.out / 'study.md'}")
+    for k in res.failed:
+        r = res.records.get(k, {})
+        print(f"  failed: {k}: {(r.get('error') or 'not run').splitlines()[0][:300]}"
+              f" (cases/{k}/error.txt)")
+    if res.interrupted:
+        return 130
+    if not a.no_report:
+        from . import report as reportmod
+        paths = reportmod.write_report(res.out, embed=a.embed)
+        print(f"report: {paths['html']}  (Markdown: {paths['md']})")
+    return 1 if res.failed else 0
+
+
+def _study_report(a: argparse.Namespace) -> int:
+    """``sft study report DIR`` (= ``sft report DIR``): a study's report, or the suite's."""
+    from . import report as reportmod
+    from .study_definition import StudyError
+
+    try:
+        if not (Path(a.folder) / "study.json").exists() and any(Path(a.folder).glob("*/study.json")):
+            paths = reportmod.write_suite_report(a.folder, embed=a.embed)  # a folder of study folders
+        else:
+            paths = reportmod.write_report(a.folder, embed=a.embed)
+    except (StudyError, FileNotFoundError) as e:
+        print(f"study report: {e}", file=sys.stderr)
+        return 2
+    print(f"report: {paths['html']}  (Markdown: {paths['md']})")
+    return 0
+
+
+def _study_list(a: argparse.Namespace) -> int:
+    from .study_definition import list_studies, load_study
+
+    for n in list_studies():
+        st = load_study(n)
+        print(f"{n:<12} {len(st.cases):>3} cases  {st.description}")
+    return 0
+
+
+def _study_show(a: argparse.Namespace) -> int:
+    from .config import ConfigError
+    from .study_definition import StudyError, load_study
+
+    try:
+        st = load_study(a.study)
+    except (StudyError, ConfigError) as e:
+        print(f"study show: {e}", file=sys.stderr)
+        return 2
+    print(f"study {st.name}: {st.description}\n{len(st.cases)} cases:")
+    for c in st.cases:
+        sets = ", ".join(f"{k} = {v!r}" for k, v in c.sets.items())
+        print(f"  {c.label:<16} base {Path(c.base).name if Path(c.base).suffix else c.base}: {sets}")
+    bad = 0
+    for c in st.cases:
+        try:
+            c.config()
+        except (ConfigError, StudyError) as e:
+            bad += 1
+            print(f"  {c.label}: configuration error: {e}", file=sys.stderr)
+    return 1 if bad else 0
+
+
+def _report_arguments(g: argparse.ArgumentParser) -> None:
+    g.add_argument("folder", type=Path, help="the study folder (holds study.json), or a folder of study folders"
+                                             " (results/: the suite report)")
+    g.add_argument("--embed", action="store_true", help="embed the figures in report.html (base64)")
+    g.set_defaults(func=_study_report)
+
+
+def _study_run_parser(sub, fmt) -> None:
+    from .study_definition import list_studies
+
+    r = sub.add_parser("run", help="run a study's cases in parallel, then write its summary and report",
+                       description="Run every case of a study into <out>/cases/<case>/ in parallel (one process"
+                                   " per case), skipping those already finished with the same configuration;"
+                                   " a failed case is reported and the others go on. Then write study.json,"
+                                   " study.md and the report.", epilog=STUDY_EXAMPLES, formatter_class=fmt)
+    r.add_argument("study", help=f"a study TOML file, a shipped study ({', '.join(list_studies())}), or 'all':"
+                                 " every study of the thesis, then the suite report results/report.html")
+    r.add_argument("--only", nargs="+", default=None, metavar="STUDY",
+                   help="with 'all': only these studies (the suite report covers them)")
+    r.add_argument("--out", type=Path, default=None, help="study folder (default: results/<study name> in the"
+                                                          " repository, so that a rerun resumes)")
+    r.add_argument("--jobs", "-j", type=int, default=None, help="worker processes (default: os.cpu_count())")
+    r.add_argument("--force", action="store_true", help="rerun the cases that already finished")
+    r.add_argument("--no-plots", action="store_true", help="no per-case PNG plots (the report still has its own)")
+    r.add_argument("--no-report", action="store_true", help="do not write report.md / report.html")
+    r.add_argument("--embed", action="store_true", help="embed the figures in report.html (base64)")
+    r.add_argument("--quiet", "-q", action="store_true", help="no progress bar")
+    r.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                   help="run the cases on a dask.distributed cluster: its scheduler's address, e.g."
+                        " tcp://10.0.0.5:8786 (the workers need sft-harness installed; docs/studies.md)")
+    r.add_argument("--reduced", action="store_true",
+                   help="the study's reduced version (its [reduced] table: few cases, short records; what CI runs)"
+                        " into results/<name>-reduced")
+    r.set_defaults(func=_study_run)
+
+
+def _study_parser(sub, fmt) -> None:
+    """``sft study run|report|show|list``."""
+    st = sub.add_parser("study", help="run a study (many cases, in parallel, resumable) and write its report",
+                        description="Run a study (many runs in parallel, resumable) and write its report: a study"
+                                    " of harness/sft_harness/studies/ or a study file, every case into its own"
+                                    " folder, skipping finished ones; then the report.",
+                        epilog=STUDY_EXAMPLES, formatter_class=fmt)
+    ss = st.add_subparsers(dest="study_command", required=True, metavar="COMMAND")
+    _study_run_parser(ss, fmt)
+    g = ss.add_parser("report", help="write report.md and report.html for a study folder",
+                      description="Write report.md and report.html (figures in <folder>/figures/) for a study"
+                                  " folder written by `run`: the figures, the comfort and serviceability"
+                                  " tables with pass/fail, and the comparison with the thesis.",
+                      epilog="examples:\n  sft study report results/load_cases\n"
+                             "  sft study report results/load_cases --embed", formatter_class=fmt)
+    _report_arguments(g)
+    s = ss.add_parser("show", help="list a study's cases and check their configurations, without running",
+                      epilog="examples:\n  sft study show load_cases", formatter_class=fmt)
+    s.add_argument("study")
+    s.set_defaults(func=_study_show)
+    ls = ss.add_parser("list", help="the shipped studies", epilog="examples:\n  sft study list", formatter_class=fmt)
+    ls.set_defaults(func=_study_list)
 
 
 def _package(a: argparse.Namespace) -> int:
@@ -207,22 +373,12 @@ def parser() -> argparse.ArgumentParser:
     k.add_argument("--fmu", type=Path, default=None, help="the SftTrainCar.fmu to use (default dist/SftTrainCar.fmu)")
     k.set_defaults(func=_rigid_track)
 
-    st = sub.add_parser("study", help="run a study (many cases, in parallel, resumable) and write its report",
-                        description="Run a study of harness/sft_harness/studies/ (or a study file): every case in "
-                                    "parallel, each into its own folder, skipping finished ones; then the report. "
-                                    "Everything after `study` goes to the study tool: `sft study --help` lists it.",
-                        epilog="examples:\n  sft study list\n  sft study run load_cases\n"
-                               "  sft study run smoke --out /tmp/smoke --jobs 2\n  sft study show load_cases",
-                        formatter_class=fmt, add_help=False)
-    st.add_argument("args", nargs=argparse.REMAINDER, help="run STUDY | report DIR | show STUDY | list, with options")
-    st.set_defaults(func=_study)
-
-    rp = sub.add_parser("report", help="write the report of a study folder",
+    _study_parser(sub, fmt)
+    rp = sub.add_parser("report", help="write the report of a study folder (= sft study report)",
                         description="Write report.md and report.html (with the figures) for a study folder.",
                         epilog="examples:\n  sft report results/load_cases\n  sft report results/load_cases --embed",
-                        formatter_class=fmt, add_help=False)
-    rp.add_argument("args", nargs=argparse.REMAINDER, help="DIR [--embed]")
-    rp.set_defaults(func=_report)
+                        formatter_class=fmt)
+    _report_arguments(rp)
 
     x = sub.add_parser("export-ssp", help="write the configured system as an SSP 1.0 package",
                        description="Write what `sft run CONFIG` couples as an SSP 1.0 package for other"
@@ -250,12 +406,7 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    argv = sys.argv[1:] if argv is None else list(argv)
-    # `study` and `report` hand everything after them, --help included, to the
-    # study tool, which has its own subcommands and options.
-    if argv and argv[0] in ("study", "report"):
-        return (_study if argv[0] == "study" else _report)(argparse.Namespace(args=argv[1:]))
-    a = parser().parse_args(argv)
+    a = parser().parse_args(sys.argv[1:] if argv is None else list(argv))
     return a.func(a)
 
 

@@ -51,7 +51,8 @@ from pathlib import Path
 from typing import Any, Callable, Mapping
 
 from . import config as cfgmod
-from . import study as studymod
+from .study_case import normalised, run_case
+from .study_definition import Case, StudyError
 from .results import RunFolder
 
 try:
@@ -66,7 +67,7 @@ CACHE = "sft-fmus"
 INCOMING = ".incoming"
 
 
-class ClusterError(studymod.StudyError):
+class ClusterError(StudyError):
     """The study cannot run on the cluster given: the message names the scheduler and the reason."""
 
 
@@ -138,7 +139,7 @@ def run_on_worker(task: Mapping[str, Any]) -> tuple[dict[str, Any], bytes]:
     scratch = Path(tempfile.mkdtemp(prefix="sft-case-", dir=root))
     try:
         folder = scratch / task["label"]
-        rec = studymod.run_case({**task, "folder": str(folder), "config": _with_fmus(task["config"], local)})
+        rec = run_case({**task, "folder": str(folder), "config": _with_fmus(task["config"], local)})
         _as_on_the_client(folder, task["resolved"], local, rec)
         rec["worker"] = {"address": worker.address, "host": socket.gethostname(),
                          "fmus": {role: str(p) for role, p in local.items()}}
@@ -170,7 +171,7 @@ def _as_on_the_client(folder: Path, resolved: dict, local: Mapping[str, Path], r
         table = on_worker["tunnel"] if role == "tunnel" else on_worker["vehicles"][role.split(".", 1)[1]]
         if table.get("fmu") == str(p):
             table["fmu"] = str(client_paths[role])
-    expected = studymod._normalised(resolved)
+    expected = normalised(resolved)
     if on_worker != expected:
         keys = differences(on_worker, expected)
         msg = (f"the worker resolved another configuration than the client (differs at {', '.join(keys[:6])}):"
@@ -264,7 +265,7 @@ def _check_reachable(address: str, timeout: float) -> None:
 
 class DaskBackend:
     """The cases of a study on the workers of a dask scheduler (the study's backend,
-    as study._LocalPool is for the process pool): connects at once, so that a scheduler
+    as study_runner.LocalPool is for the process pool): connects at once, so that a scheduler
     that cannot be used fails the study before anything is written."""
 
     def __init__(self, address: str, *, timeout: float | None = None, log: Callable[[str], None] | None = None):
@@ -339,7 +340,7 @@ class DaskBackend:
         write(f"  FMUs on the workers: {', '.join(sorted(Path(k).name for k in shipped)) or 'none'}")
         return shipped
 
-    def _submit(self, case: studymod.Case, task: dict, shipped: Mapping[str, dict]):
+    def _submit(self, case: Case, task: dict, shipped: Mapping[str, dict]):
         remote = {**task, "label": case.label, "config": case.config(),
                   "fmus": {role: shipped[str(p)] for role, p in case_fmus(task["resolved"]).items()}}
         # retries=0: a case that raises is reported, not repeated; a case whose worker
@@ -348,7 +349,7 @@ class DaskBackend:
         return self.client.submit(run_on_worker, remote, key=f"sft-case-{case.label}-{uuid.uuid4().hex[:8]}",
                                   pure=False, retries=0)
 
-    def run(self, todo: list[tuple[studymod.Case, dict]], finished, write) -> None:
+    def run(self, todo: list[tuple[Case, dict]], finished, write) -> None:
         """Run the tasks; `finished(record)` as each one ends, its folder in place."""
         from distributed import as_completed
 
@@ -363,7 +364,7 @@ class DaskBackend:
             for c, t in remote:
                 futures[self._submit(c, t, shipped)] = t
             for _, t in local:  # cannot be planned: fails here at once, as in a worker process
-                finished(studymod.run_case(t))
+                finished(run_case(t))
             for fut in as_completed(list(futures), loop=self.client.loop):
                 finished(self._collect(fut, futures.pop(fut)))
                 fut.release()

@@ -27,7 +27,7 @@ import pytest
 from distributed import LocalCluster
 from scipy.io import loadmat
 
-from sft_harness import DIST, cli, study
+from sft_harness import DIST, cli, study, study_runner
 from fmu_helpers import SPRUNG_NAMES, _declare_units, edit_fmu
 
 pytestmark = pytest.mark.needs_tunnel
@@ -216,7 +216,7 @@ def test_a_worker_that_resolves_another_configuration_fails_the_case(tmp_path):
     from sft_harness import cluster
     from sft_harness.results import RunFolder
 
-    resolved, why = study._planned(study.load_study("smoke").cases[0])
+    resolved, why = study_runner.planned(study.load_study("smoke").cases[0])
     assert why is None
     folder = tmp_path / "case"
     folder.mkdir()

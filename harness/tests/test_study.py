@@ -177,7 +177,7 @@ def test_study_syntax_paths_axes_and_errors(tmp_path):
 
 
 def test_main_help_shows_examples(capsys):
-    for argv, expected in ((["--help"], "python -m sft_harness.study run load_cases"),
+    for argv, expected in ((["--help"], "sft study run load_cases"),
                            (["run", "--help"], "--jobs"), (["report", "--help"], "study report results/load_cases")):
         with pytest.raises(SystemExit) as e:
             study.main(argv)

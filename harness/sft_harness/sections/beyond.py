@@ -45,7 +45,7 @@ from . import common as cm
 # the case readers every section shares, under the names these studies use
 from .common import car_speed, tunnel_length  # noqa: F401 (re-exported)
 from .common import tunnel_calculated as calc
-from .. import study as studymod
+from .. import study_summary as studymod
 
 #: The thesis' Sperling indices are in m/s², this factor below Sperling's cm/s² scale
 F = studymod.THESIS_SPERLING_FACTOR

@@ -30,7 +30,7 @@ from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
 
-from .. import study as studymod
+from .. import study_summary as studymod
 
 _CAR = re.compile(r"^car(?:\[(last|\d+)\])?$")
 

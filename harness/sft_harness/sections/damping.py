@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from . import Context, Section
 from . import common
-from ..study import THESIS_SPERLING_FACTOR
+from ..study_summary import THESIS_SPERLING_FACTOR
 
 POSITIONS = (("centre", "carbody centre"), ("front", "above the front bogie"), ("rear", "above the rear bogie"))
 THESIS_DROP_10X = 0.5   # "an increase of 10 times the damping from 0.05 to 0.5 generates a reduction ... of around 50%"

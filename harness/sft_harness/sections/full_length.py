@@ -16,7 +16,7 @@ import numpy as np
 
 from . import Context, Section
 from . import common as cm
-from .. import study as studymod
+from .. import study_summary as studymod
 from .beyond import (F, TABLE_6_4_SINGLE, THESIS_HEAVE_OSC, THESIS_SWAY_OSC, calc, car_labels, midspan_amplitudes,
                      min_tension, params, steady_from, tunnel_length, wet_mass, with_values, worst_car)
 

@@ -12,7 +12,7 @@ import numpy as np
 
 from . import Context, Section
 from . import common
-from ..study import THESIS_SPERLING_FACTOR
+from ..study_summary import THESIS_SPERLING_FACTOR
 
 TABLE_6_2 = (0.007, 100.0)
 W_COMFORT_LIMIT, W_QUALITY_LIMIT = 2.5, 3.0

@@ -22,7 +22,7 @@ import numpy as np
 
 from . import Context, Section
 from . import common as cm
-from .. import study as studymod
+from .. import study_summary as studymod
 
 F = studymod.THESIS_SPERLING_FACTOR
 #: Table 6.4 (thesis units, m/s^2): ride quality, ride comfort.

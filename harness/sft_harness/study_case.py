@@ -1,0 +1,136 @@
+"""One case of a study: its resolved configuration's fingerprint, and running it into its folder.
+
+:func:`run_case` is what a worker runs (a process of the local pool, or a dask worker
+through :mod:`sft_harness.cluster`): one case into ``<out>/cases/<label>/``, a results
+folder written by :func:`sft_harness.run.run`, plus ``case.json`` (its fingerprint and
+key figures) when it finished.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import shutil
+import time
+import tomllib
+import traceback
+import warnings
+from pathlib import Path
+from typing import Any, Mapping
+
+from . import config as cfgmod
+from .config import ConfigError
+from .study_definition import Case, StudyError
+from .study_summary import FIGURES_VERSION, case_figures
+
+def normalised(resolved: Mapping[str, Any]) -> dict[str, Any]:
+    """A resolved configuration as its config.toml reads back, without the description
+    (which names where the study file was)."""
+    d = tomllib.loads(cfgmod.to_toml(resolved))
+    d.pop("description", None)
+    return d
+
+
+def fingerprint(resolved: Mapping[str, Any]) -> str:
+    text = json.dumps(normalised(resolved), sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def same_configuration(folder: Path, resolved: Mapping[str, Any]) -> bool:
+    try:
+        on_disk = tomllib.loads((folder / "config.toml").read_text())
+    except (OSError, tomllib.TOMLDecodeError):
+        return False
+    on_disk.pop("description", None)
+    return on_disk == normalised(resolved)
+
+
+def atomic_json(path: Path, obj: Any) -> None:
+    from .results import atomic_write
+
+    atomic_write(path, json.dumps(obj, indent=2, default=str, allow_nan=False) + "\n")
+
+
+def clean_nans(obj: Any) -> Any:
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    if isinstance(obj, dict):
+        return {k: clean_nans(v) for k, v in obj.items()}
+    if isinstance(obj, list):
+        return [clean_nans(v) for v in obj]
+    return obj
+
+
+_STOP = None  # the study's stop event, in a worker process
+
+
+def init_worker(stop) -> None:
+    global _STOP
+    _STOP = stop
+
+
+
+def run_case(task: Mapping[str, Any]) -> dict[str, Any]:
+    """Run one case into its folder (in a worker process): returns a small record."""
+    from . import results, run
+    from .ports import PortContractError
+
+    case = Case(**task["case"])
+    folder = Path(task["folder"])
+    if _STOP is not None and _STOP.is_set():  # the study was interrupted: start nothing new
+        return {"label": case.label, "folder": str(folder), "status": "cancelled", "error": None}
+    start = time.perf_counter()
+    rec: dict[str, Any] = {"label": case.label, "folder": str(folder), "status": "failed", "error": None,
+                           "stage": None, "pid": os.getpid()}
+    if folder.exists():  # an unfinished, failed or outdated run: start afresh
+        shutil.rmtree(folder)
+    caught: list[str] = []
+    with warnings.catch_warnings(record=True) as w:
+        warnings.simplefilter("always")
+        try:
+            cfg = task["config"] if task.get("config") is not None else case.config()
+        except (ConfigError, StudyError) as e:
+            folder.mkdir(parents=True, exist_ok=True)
+            results.RunFolder(folder).write_error(e, stage="configuration")
+            rec.update(error=str(e), stage="configuration")
+        else:
+            try:
+                run.run(cfg, folder, progress=False, plots=task.get("plots", True), overwrite=True)
+                rec["status"] = "ok"
+            except (ConfigError, PortContractError) as e:
+                rec.update(error=str(e), stage="configuration")
+            except run.RunFailed as e:
+                rec.update(error=str(e), stage="co-simulation")
+            except Exception as e:  # anything else: in error.txt by run.run, here in short
+                rec.update(error=f"{type(e).__name__}: {e}", stage="unexpected",
+                           traceback="".join(traceback.format_exception(e))[-4000:])
+        caught = [f"{x.category.__name__}: {x.message}" for x in w]
+    rec["warnings"] = sorted(set(caught))
+    try:
+        rec["figures"] = case_figures(folder, task.get("steady_state_from", 0.0))
+    except Exception as e:
+        rec["figures"] = {"error": f"{type(e).__name__}: {e}"}
+    rec["wall_s"] = time.perf_counter() - start
+    if rec["status"] == "ok" and task.get("fingerprint"):
+        write_case_json(folder, case, task["fingerprint"], task.get("steady_state_from", 0.0), rec["figures"],
+                        rec["wall_s"])
+    return clean_nans(rec)
+
+def write_case_json(folder: Path, case: Case, fp: str, steady_state_from: float, figures: Mapping[str, Any],
+                    wall_s: float | None) -> None:
+    """``case.json``: the case, the fingerprint of its configuration and its key figures,
+    so that a rerun keeps them without reading the series again."""
+    atomic_json(folder / "case.json", clean_nans({"label": case.label, "fingerprint": fp,
+                                                   "figures_version": FIGURES_VERSION,
+                                                   "steady_state_from": steady_state_from, "case": case.to_dict(),
+                                                   "figures": figures, "wall_s": wall_s}))
+
+
+def write_crash(folder: Path, msg: str) -> None:
+    from .results import RunFolder
+
+    folder.mkdir(parents=True, exist_ok=True)
+    RunFolder(folder).write_error(RuntimeError(msg), stage="co-simulation (worker process)")
+

@@ -1,0 +1,286 @@
+"""Running a study: every case in parallel, resumable, with its bookkeeping.
+
+:func:`run_study` plans every case (its resolved configuration), keeps those whose
+folder holds a finished run of the same configuration, and hands the others to a
+**backend**, the one seam between the bookkeeping and what runs the cases:
+
+- :class:`LocalPool` (the default): every case in its own process of a
+  ``concurrent.futures.ProcessPoolExecutor`` of ``jobs`` workers on this machine;
+- :class:`sft_harness.cluster.DaskBackend` (``scheduler="tcp://host:8786"``): the cases
+  on the workers of a dask.distributed cluster.
+
+A backend has ``.workers`` (how many cases run at once), ``.run(todo, finished, write)``
+(calls ``finished(record)`` as each case ends, its folder in place) and ``.close()``.
+
+Each case runs into ``<out>/cases/<label>/`` (:func:`sft_harness.study_case.run_case`); a
+failed case keeps its ``error.txt`` and the others go on. After every case
+``<out>/study.json`` is rewritten, at the end ``<out>/study.md``
+(:func:`sft_harness.study_summary.summary_markdown`). The report is written by the
+command line (``sft study run``) after this, by :mod:`sft_harness.report`.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import datetime as _dt
+import os
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from . import ROOT
+from .study_case import atomic_json, clean_nans, fingerprint, init_worker, run_case, same_configuration, \
+    write_case_json, write_crash
+from .study_definition import Case, Study, load_study
+from .study_summary import FIGURES_VERSION, _read_json, case_figures, finished_ok, summary_markdown
+
+
+def default_out(study: Study) -> Path:
+    return ROOT / "results" / study.name
+
+
+def _case_folder(out: Path, case: Case) -> Path:
+    return out / "cases" / case.label
+
+
+def planned(case: Case) -> tuple[dict | None, str | None]:
+    """(resolved configuration, None) or (None, why it cannot be planned)."""
+    from . import run
+
+    try:
+        return run.plan(case.config()).resolved(), None
+    except Exception as e:
+        return None, f"{type(e).__name__}: {e}"
+
+
+@dataclass
+class StudyResult:
+    study: Study
+    out: Path
+    records: dict[str, dict[str, Any]]
+    wall_s: float
+    interrupted: bool = False
+
+    @property
+    def failed(self) -> list[str]:
+        return [k for k, r in self.records.items() if r.get("status") != "ok"]
+
+    @property
+    def ran(self) -> list[str]:
+        return [k for k, r in self.records.items() if not r.get("skipped") and r.get("status") in ("ok", "failed")]
+
+    @property
+    def skipped(self) -> list[str]:
+        return [k for k, r in self.records.items() if r.get("skipped")]
+
+
+def _write_study_json(out: Path, study: Study, records: dict, state: str, started: str, wall: float,
+                      jobs: int) -> None:
+    cases = []
+    for c in study.cases:
+        r = records.get(c.label, {"status": "pending"})
+        cases.append({**c.to_dict(), "folder": str(Path("cases") / c.label),
+                      **{k: v for k, v in r.items() if k not in ("label", "folder", "pid")}})
+    atomic_json(out / "study.json", clean_nans({
+        "name": study.name, "description": study.description,
+        "definition": str(study.path) if study.path else None, "state": state, "started": started,
+        "updated": _dt.datetime.now().isoformat(timespec="seconds"), "wall_s": wall, "jobs": jobs,
+        "axes": [{"name": a.name, "values": a.values, "keys": a.keys} for a in study.axes],
+        "report": study.report,
+        "counts": {"cases": len(study.cases),
+                   "ok": sum(1 for r in records.values() if r.get("status") == "ok"),
+                   "failed": sum(1 for r in records.values() if r.get("status") == "failed"),
+                   "skipped": sum(1 for r in records.values() if r.get("skipped")),
+                   "pending": len(study.cases) - len(records)},
+        "cases": cases}))
+
+
+def run_study(study: Study | str | Path, out: str | Path | None = None, *, jobs: int | None = None,
+              progress: bool = True, force: bool = False, plots: bool | None = None,
+              log=None, scheduler: str | None = None, report: bool = False) -> StudyResult:
+    """Run every case of a study that has not finished with the same configuration;
+    returns the records (status, error, key figures, wall time) by label.
+
+    The cases run in a local process pool of `jobs` workers, or, given the `scheduler`
+    address of a dask.distributed cluster (``tcp://host:8786``), on its workers
+    (:mod:`sft_harness.cluster`); the bookkeeping is the same."""
+    if report:  # the runner is below the report: `sft study run` writes it after the study
+        raise TypeError("run_study(report=True): the runner does not write the report;"
+                        " call sft_harness.report.write_report(result.out) after it")
+    say = log or (lambda msg: print(msg, file=sys.stderr))
+    st = study if isinstance(study, Study) else load_study(study)
+    backend = _backend(scheduler, jobs, say)  # connects first: a scheduler that cannot be used changes nothing
+    try:
+        return _run_study(st, out, backend, progress=progress, force=force, plots=plots, say=say)
+    finally:
+        backend.close()
+
+
+class LocalPool:
+    """The default backend: a process pool of `jobs` workers on this machine (:func:`_execute`)."""
+
+    def __init__(self, jobs: int | None):
+        self.workers = max(1, int(jobs or os.cpu_count() or 1))
+
+    def run(self, todo: list[tuple[Case, dict]], finished, write) -> None:
+        _execute(todo, min(self.workers, len(todo)), finished, write)
+
+    def close(self) -> None:
+        pass
+
+
+def _backend(scheduler: str | None, jobs: int | None, say):
+    """What runs the cases: ``.workers`` (how many at once), ``.run(todo, finished,
+    write)`` (calls ``finished(record)`` as each case ends, its folder written) and
+    ``.close()``."""
+    if scheduler is None:
+        return LocalPool(jobs)
+    from .cluster import DaskBackend
+    return DaskBackend(scheduler, log=say)
+
+
+def _run_study(st: Study, out: str | Path | None, backend, *, progress: bool, force: bool, plots: bool | None,
+               say) -> StudyResult:
+    from .results import atomic_write
+
+    out = Path(out) if out is not None else default_out(st)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "cases").mkdir(exist_ok=True)
+    if st.text:
+        atomic_write(out / "study.toml", st.text)
+    plots = st.plots if plots is None else plots
+    ss_from = float(st.report.get("steady_state_from", 0.0))
+    jobs = backend.workers
+    started = _dt.datetime.now().isoformat(timespec="seconds")
+    t_start = time.perf_counter()
+
+    records: dict[str, dict[str, Any]] = {}
+    todo: list[tuple[Case, dict]] = []
+    for c in st.cases:
+        folder = _case_folder(out, c)
+        resolved, why = planned(c)
+        fp = fingerprint(resolved) if resolved is not None else None
+        if not force and resolved is not None and finished_ok(folder) and same_configuration(folder, resolved):
+            cached = _read_json(folder / "case.json") or {}
+            figures = cached.get("figures") if (cached.get("fingerprint") == fp
+                                                and cached.get("steady_state_from") == ss_from
+                                                and cached.get("figures_version") == FIGURES_VERSION) else None
+            if figures is None:
+                figures = case_figures(folder, ss_from)
+                write_case_json(folder, c, fp, ss_from, figures, cached.get("wall_s"))
+            records[c.label] = {"label": c.label, "status": "ok", "skipped": True, "error": None,
+                                "figures": figures, "wall_s": cached.get("wall_s")}
+            continue
+        todo.append((c, {"case": c.__dict__.copy(), "folder": str(folder), "plots": plots,
+                         "steady_state_from": ss_from, "fingerprint": fp, "resolved": resolved}))
+    _write_study_json(out, st, records, "running", started, 0.0, jobs)
+    if records:
+        say(f"study {st.name}: {len(records)} of {len(st.cases)} cases already finished with the same"
+            f" configuration (skipped; --force reruns them)")
+
+    bar = None
+    if progress and todo:
+        from tqdm import tqdm
+        bar = tqdm(total=len(todo), desc=f"study {st.name}", unit="case", dynamic_ncols=True, file=sys.stderr,
+                   bar_format="{desc}: {n}/{total} cases |{bar}| [{elapsed}<{remaining}] {postfix}")
+    write = (bar.write if bar is not None else say)
+    n_failed = 0
+
+    def finished(rec: dict[str, Any]) -> None:
+        nonlocal n_failed
+        records[rec["label"]] = rec
+        if rec["status"] != "ok":
+            n_failed += 1
+            first = (rec.get("error") or "").splitlines()[0][:200] if rec.get("error") else ""
+            write(f"  FAILED {rec['label']} ({rec.get('stage')}): {first}")
+        else:
+            write(f"  ok     {rec['label']} ({rec.get('wall_s', 0):.1f} s)")
+        if bar is not None:
+            bar.set_postfix_str(f"{n_failed} failed" if n_failed else "")
+            bar.update(1)
+        _write_study_json(out, st, records, "running", started, time.perf_counter() - t_start, jobs)
+
+    interrupted = False
+    if todo:  # import once here: forked workers start with everything loaded
+        from . import evaluate, plots as _plots, results as _results  # noqa: F401
+        import scipy.io  # noqa: F401
+    try:
+        if todo:
+            backend.run(todo, finished, write)
+    except KeyboardInterrupt:
+        interrupted = True
+        write(f"study {st.name}: interrupted; {len(records)} cases finished and kept."
+              " Run the same command again to resume.")
+    finally:
+        if bar is not None:
+            bar.close()
+    wall = time.perf_counter() - t_start
+    state = "interrupted" if interrupted else ("failed cases" if any(r["status"] != "ok" for r in records.values())
+                                               else "complete")
+    _write_study_json(out, st, records, state, started, wall, jobs)
+    result = StudyResult(st, out, records, wall, interrupted)
+    atomic_write(out / "study.md", summary_markdown(st, records, wall, state))
+    return result
+
+
+def _execute(todo: list[tuple[Case, dict]], jobs: int, finished, write) -> None:
+    """Run the tasks in a process pool. A worker that dies (killed, out of memory, a crash
+    inside an FMU) breaks the pool: the cases it may have been running are then run
+    alone, one at a time, and a case that kills its worker alone is reported failed;
+    the others go on in a fresh pool."""
+    from concurrent.futures.process import BrokenProcessPool
+
+    import multiprocessing
+
+    ctx = multiprocessing.get_context()
+    stop = ctx.Event()
+    pending = {c.label: task for c, task in todo}
+    suspects: set[str] = set()
+    while pending:
+        alone = [k for k in pending if k in suspects]
+        batch = {alone[0]: pending[alone[0]]} if alone else dict(pending)
+        width = 1 if alone else jobs
+        broken = False
+        with cf.ProcessPoolExecutor(max_workers=width, mp_context=ctx, initializer=init_worker,
+                                    initargs=(stop,)) as ex:
+            futures = {ex.submit(run_case, task): label for label, task in batch.items()}
+            try:
+                for fut in cf.as_completed(futures):
+                    label = futures[fut]
+                    try:
+                        rec = fut.result()
+                    except BrokenProcessPool:
+                        broken = True
+                        continue
+                    except Exception as e:  # run_case catches everything; this is a pickling problem or so
+                        rec = {"label": label, "status": "failed", "stage": "worker",
+                               "error": f"{type(e).__name__}: {e}", "folder": batch[label]["folder"]}
+                    pending.pop(label, None)
+                    finished(rec)
+            except KeyboardInterrupt:  # the cases running stop (they got the signal too) or finish;
+                stop.set()              # the queued ones start nothing
+                for f in futures:
+                    f.cancel()
+                ex.shutdown(wait=False, cancel_futures=True)
+                raise
+        if not broken:
+            continue
+        if alone:
+            k = alone[0]
+            msg = "the worker process running this case died (killed, out of memory, or a crash inside an FMU)"
+            write_crash(Path(pending[k]["folder"]), msg)
+            pending.pop(k)
+            finished({"label": k, "status": "failed", "stage": "worker", "error": msg,
+                      "folder": batch[k]["folder"]})
+            continue
+        running = [k for k in batch if k in pending and _status(batch[k]["folder"]) == "running"]
+        suspects.update(running or [k for k in batch if k in pending])
+        write(f"  a worker process died; running {', '.join(sorted(suspects & set(pending)))} alone, then the rest")
+
+
+def _status(folder: str) -> str | None:
+    st = _read_json(Path(folder) / "status.json")
+    return st.get("status") if st else None
+
