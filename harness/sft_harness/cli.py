@@ -143,7 +143,7 @@ def _study_run(a: argparse.Namespace) -> int:
     from . import suite
     from .config import ConfigError
     from .study_definition import StudyError, load_study, reduced
-    from .study_runner import default_out, run_study
+    from .study_runner import StudyFailed, default_out, run_study
 
     if a.jobs is not None and a.jobs < 1:
         print("study run: --jobs must be >= 1", file=sys.stderr)
@@ -167,7 +167,10 @@ def _study_run(a: argparse.Namespace) -> int:
     try:
         res = run_study(st, out, jobs=a.jobs, progress=not a.quiet, force=a.force,
                         plots=False if a.no_plots else None, scheduler=a.scheduler)
-    except StudyError as e:  # cluster.ClusterError: the scheduler cannot be reached or used
+    except StudyFailed as e:  # a full disk, a read-only folder: study.json says so where it can
+        print(f"study run: {e}", file=sys.stderr)
+        return 1
+    except StudyError as e:  # the folder is another run's (StudyLocked); cluster.ClusterError
         print(f"study run: {e}", file=sys.stderr)
         return 2
     print(f"study {st.name}: {len(res.ran)} run, {len(res.skipped)} kept, {len(res.failed)} failed"

@@ -40,7 +40,6 @@ from __future__ import annotations
 import hashlib
 import io
 import os
-import shutil
 import socket
 import tarfile
 import tempfile
@@ -51,7 +50,7 @@ from pathlib import Path
 from typing import Any, Callable, Mapping
 
 from . import config as cfgmod
-from .study_case import normalised, run_case
+from .study_case import normalised, remove_inside, run_case
 from .study_definition import Case, StudyError
 from .results import RunFolder
 
@@ -145,7 +144,7 @@ def run_on_worker(task: Mapping[str, Any]) -> tuple[dict[str, Any], bytes]:
                          "fmus": {role: str(p) for role, p in local.items()}}
         return rec, _tar(folder)
     finally:
-        shutil.rmtree(scratch, ignore_errors=True)
+        remove_inside(scratch, root, ignore_errors=True)
 
 
 def _cached_fmu(worker, root: Path, ref: Mapping[str, str]) -> Path:
@@ -242,7 +241,7 @@ def _replace(target: Path, new: Path) -> None:
     if target.exists():
         os.replace(target, old)
     os.replace(new, target)
-    shutil.rmtree(old, ignore_errors=True)
+    remove_inside(old, new.parent, ignore_errors=True)
 
 
 def _check_reachable(address: str, timeout: float) -> None:
@@ -355,7 +354,7 @@ class DaskBackend:
 
         out_cases = {Path(task["folder"]).parent for _, task in todo}
         for cases in out_cases:  # leftovers of an interrupted unpacking
-            shutil.rmtree(cases.parent / INCOMING, ignore_errors=True)
+            remove_inside(cases.parent / INCOMING, cases.parent, ignore_errors=True)
         remote = [(c, t) for c, t in todo if t.get("resolved") is not None]
         local = [(c, t) for c, t in todo if t.get("resolved") is None]
         shipped = self._ship({p for _, t in remote for p in case_fmus(t["resolved"]).values()}, write)
@@ -368,12 +367,12 @@ class DaskBackend:
             for fut in as_completed(list(futures), loop=self.client.loop):
                 finished(self._collect(fut, futures.pop(fut)))
                 fut.release()
-        except KeyboardInterrupt:  # queued cases start nothing; running ones finish on their
-            self.client.cancel(list(futures))  # workers and are dropped
+        except BaseException:  # Ctrl-C or the study stopped: queued cases start nothing; running
+            self.client.cancel(list(futures))  # ones finish on their workers and are dropped
             raise
         finally:
             for cases in out_cases:
-                shutil.rmtree(cases.parent / INCOMING, ignore_errors=True)
+                remove_inside(cases.parent / INCOMING, cases.parent, ignore_errors=True)
 
     def _collect(self, fut, task: Mapping[str, Any]) -> dict[str, Any]:
         """The record of a finished task, its folder unpacked into place; a task that

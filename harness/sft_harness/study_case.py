@@ -63,13 +63,62 @@ def clean_nans(obj: Any) -> Any:
     return obj
 
 
+class UnsafeRemoval(RuntimeError):
+    """A path the study was about to delete lies outside the folder that owns it."""
+
+
+def remove_inside(path: str | Path, owner: str | Path, *, ignore_errors: bool = False) -> None:
+    """Delete `path` (a folder, a file or a link) only if it lies inside `owner`: the
+    one way the runner and the cluster backend delete anything. Its parent folders are
+    resolved (links followed), its own name is not (a link is removed, never followed),
+    and a name "", "." or ".." is refused, so that nothing outside `owner` goes, whatever
+    a label or a worker sent. `ignore_errors` ignores OSErrors, never a refusal."""
+    path = Path(os.path.abspath(path))
+    real = Path(os.path.realpath(path.parent)) / path.name
+    top = Path(os.path.realpath(owner))
+    if path.name in ("", ".", "..") or top not in real.parents:
+        raise UnsafeRemoval(f"refusing to delete {path}: it is not inside {top}")
+    try:
+        if real.is_symlink() or real.is_file():
+            real.unlink(missing_ok=True)
+        elif real.exists():
+            shutil.rmtree(real)
+    except OSError:
+        if not ignore_errors:
+            raise
+
+
 _STOP = None  # the study's stop event, in a worker process
 
 
-def init_worker(stop) -> None:
+def init_worker(stop, parent: int | None = None, inherited: tuple[int, ...] = ()) -> None:
+    """A local pool worker's start: the study's stop event; the file descriptors it
+    inherited by fork and must not keep open (the study folder's lock: a worker left
+    behind would hold it); and, on Linux, death with the study process (`parent`), so
+    that a killed study leaves no worker writing into a case folder that the next run
+    redoes."""
     global _STOP
     _STOP = stop
+    for fd in inherited:
+        try:
+            os.close(fd)
+        except OSError:
+            pass
+    if parent is not None:
+        _die_with(parent)
 
+
+def _die_with(parent: int) -> None:
+    try:
+        import ctypes
+        import signal
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, int(signal.SIGKILL), 0, 0, 0)    # PR_SET_PDEATHSIG (Linux only)
+    except (OSError, AttributeError):  # no prctl here (macOS): a killed study may leave workers
+        return
+    if os.getppid() != parent:  # the study died before prctl took effect
+        os._exit(1)
 
 
 def run_case(task: Mapping[str, Any]) -> dict[str, Any]:
@@ -84,8 +133,7 @@ def run_case(task: Mapping[str, Any]) -> dict[str, Any]:
     start = time.perf_counter()
     rec: dict[str, Any] = {"label": case.label, "folder": str(folder), "status": "failed", "error": None,
                            "stage": None, "pid": os.getpid()}
-    if folder.exists():  # an unfinished, failed or outdated run: start afresh
-        shutil.rmtree(folder)
+    remove_inside(folder, folder.parent)  # an unfinished, failed or outdated run: start afresh
     caught: list[str] = []
     with warnings.catch_warnings(record=True) as w:
         warnings.simplefilter("always")

@@ -40,8 +40,10 @@ Running a study is :mod:`sft_harness.study_runner`; its key figures and summary
 from __future__ import annotations
 
 import copy
+import hashlib
 import re
 import tomllib
+import unicodedata
 from dataclasses import dataclass, field
 from itertools import product
 from pathlib import Path
@@ -155,6 +157,8 @@ class Case:
     sets: dict[str, Any] = field(default_factory=dict)      # path -> value, in order
     inline: dict[str, Any] = field(default_factory=dict)    # configuration tables merged on the base
     study: str = ""
+    #: the label as its template wrote it, before it became a folder name (for messages)
+    text: str = field(default="", compare=False, repr=False)
 
     def raw(self) -> tuple[dict, list[str]]:
         """The merged configuration tables and the chain of sources."""
@@ -204,7 +208,32 @@ _REDUCED_KEYS = {"cases", "set"}
 _CASE_KEYS = {"base", "label", "group", "set", "axes", "config"}
 _AXIS_KEYS = {"values", "key", "keys", "labels"}
 _REPORT_KEYS = {"steady_state_from", "panel_axis", "thesis", "section", "names", "options"}
-_SAFE = re.compile(r"[^A-Za-z0-9._+-]+")
+#: What a folder name keeps of a label: letters and digits of any script (NFC), and "._+-".
+_UNSAFE = re.compile(r"[^\w.+-]+")
+#: Longer names are cut and get a hash: file systems allow 255 bytes, and a case folder
+#: name is also part of longer paths (plots/, a dask worker's scratch folder).
+MAX_NAME_BYTES = 120
+
+
+def folder_name(text: str) -> str:
+    """The case folder name (and label) for a label as its template wrote it: safe and
+    readable, never empty, never "." or "..", never hidden, at most MAX_NAME_BYTES.
+
+    Runs of characters other than letters, digits (of any script: "é", "ø" are kept)
+    and "._+-" become one "_"; leading "." and "_" and trailing "_" are dropped. A label
+    with nothing left is "case-<hash>", a long one is cut to "<start>-<hash>" (the hash
+    of the whole label: stable across runs). The same text always gives the same name,
+    and a name is its own folder name."""
+    name = _UNSAFE.sub("_", unicodedata.normalize("NFC", text))
+    name = name.lstrip("._").rstrip("_")
+    if name and len(name.encode()) <= MAX_NAME_BYTES:
+        return name
+    digest = hashlib.sha256(text.encode("utf-8", "surrogatepass")).hexdigest()[:8]
+    if not name:
+        return f"case-{digest}"
+    while len(name.encode()) > MAX_NAME_BYTES - len(digest) - 1:
+        name = name[:-1]
+    return f"{name}-{digest}"
 
 
 def study_path(source: str | Path) -> Path:
@@ -333,10 +362,11 @@ def _expand(spec: Mapping, name: str, folder: Path, common_sets: dict, where: st
             elif len(a.keys) > 1:
                 for k, item in zip(a.keys, v):
                     case_sets[k] = item
-        lab = _SAFE.sub("_", _fmt(label, shown, f"{where} label")).strip("_")
+        text = _fmt(label, shown, f"{where} label")
+        lab = folder_name(text)
         b = _base_ref(_fmt(base, shown, f"{where} base"), folder)
         cases.append(Case(label=lab, base=b, group=str(group), values=values, sets=case_sets,
-                          inline=_absolute_fmus(inline, folder), study=name))
+                          inline=_absolute_fmus(inline, folder), study=name, text=text))
     return cases, axes
 
 
@@ -369,13 +399,7 @@ def parse_study(data: Mapping[str, Any], path: Path | None = None, text: str = "
         cases += more
     if not cases:
         raise StudyError(f"{where}: no cases (give base and [axes], or [[cases]])")
-    seen: dict[str, int] = {}
-    for c in cases:
-        seen[c.label] = seen.get(c.label, 0) + 1
-    dup = [k for k, n in seen.items() if n > 1]
-    if dup:
-        raise StudyError(f"{where}: case labels must be unique; {', '.join(dup)} occur more than once"
-                         " (put every axis in label)")
+    _check_unique(cases, where)
     report = dict(data.get("report") or {})
     _check_keys(report, _REPORT_KEYS, f"{where} [report]")
     secs = report.get("section", "load_cases")
@@ -391,6 +415,20 @@ def parse_study(data: Mapping[str, Any], path: Path | None = None, text: str = "
                axes=axes, report=report, plots=plots, text=text)
     st.reduced_spec = _reduced_spec(data.get("reduced"), st, where)
     return st
+
+
+def _check_unique(cases: list[Case], where: str) -> None:
+    """Every case its own folder, also where file names are compared without case
+    (macOS, Windows): two labels that give one folder name are an error, before anything runs."""
+    seen: dict[str, list[Case]] = {}
+    for c in cases:
+        seen.setdefault(c.label.casefold(), []).append(c)
+    clashes = [group for group in seen.values() if len(group) > 1]
+    if clashes:
+        said = "; ".join(" and ".join(repr(c.text or c.label) for c in group[:3])
+                         + f" all name the folder {group[0].label!r}" for group in clashes[:5])
+        raise StudyError(f"{where}: case labels must be unique as folder names; {said}"
+                         " (put every axis in label, or name the values with labels = [...])")
 
 
 def _reduced_spec(table: Any, st: Study, where: str) -> dict[str, Any] | None:

@@ -23,9 +23,11 @@ from __future__ import annotations
 
 import concurrent.futures as cf
 import datetime as _dt
+import json
 import os
 import sys
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -33,7 +35,7 @@ from typing import Any
 from . import ROOT
 from .study_case import atomic_json, clean_nans, fingerprint, init_worker, run_case, same_configuration, \
     write_case_json, write_crash
-from .study_definition import Case, Study, load_study
+from .study_definition import Case, Study, StudyError, load_study
 from .study_summary import FIGURES_VERSION, _read_json, case_figures, finished_ok, summary_markdown
 
 
@@ -77,7 +79,7 @@ class StudyResult:
 
 
 def _write_study_json(out: Path, study: Study, records: dict, state: str, started: str, wall: float,
-                      jobs: int) -> None:
+                      jobs: int, error: str | None = None) -> None:
     cases = []
     for c in study.cases:
         r = records.get(c.label, {"status": "pending"})
@@ -85,7 +87,8 @@ def _write_study_json(out: Path, study: Study, records: dict, state: str, starte
                       **{k: v for k, v in r.items() if k not in ("label", "folder", "pid")}})
     atomic_json(out / "study.json", clean_nans({
         "name": study.name, "description": study.description,
-        "definition": str(study.path) if study.path else None, "state": state, "started": started,
+        "definition": str(study.path) if study.path else None, "state": state,
+        **({"error": error} if error else {}), "started": started,
         "updated": _dt.datetime.now().isoformat(timespec="seconds"), "wall_s": wall, "jobs": jobs,
         "axes": [{"name": a.name, "values": a.values, "keys": a.keys} for a in study.axes],
         "report": study.report,
@@ -97,6 +100,66 @@ def _write_study_json(out: Path, study: Study, records: dict, state: str, starte
         "cases": cases}))
 
 
+class StudyLocked(StudyError):
+    """The study folder is being run by another invocation; the message names it."""
+
+
+class StudyFailed(StudyError):
+    """The study stopped: its bookkeeping could not be written (a full disk, a read-only
+    folder) or the runner failed; ``study.json`` says so where the disk lets it."""
+
+
+#: The lock file in a study folder: held (fcntl.flock) by the run that owns the folder.
+LOCK = "study.lock"
+#: The lock files this process holds (their descriptors): a forked pool worker closes them.
+_HELD: set[int] = set()
+
+
+@contextmanager
+def study_lock(out: Path):
+    """Own the study folder `out` while the block runs, or raise StudyLocked naming the
+    run that owns it. An advisory ``flock`` on ``<out>/study.lock``, which the system
+    releases when its holder ends in whatever way (a killed run leaves no stuck lock);
+    the file holds the owner's pid, host and start, for the message."""
+    import fcntl
+    import socket
+
+    path = out / LOCK
+    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        owner = os.read(fd, 4096).decode(errors="replace").strip()
+        os.close(fd)
+        raise StudyLocked(f"{out} is in use by another study run ({_owner_text(owner)}): wait for it to end,"
+                          " or run into another --out (a run that was killed releases it)") from None
+    _HELD.add(fd)
+    try:
+        os.ftruncate(fd, 0)
+        os.write(fd, json.dumps({"pid": os.getpid(), "host": socket.gethostname(),
+                                 "started": _dt.datetime.now().isoformat(timespec="seconds"),
+                                 "command": " ".join(sys.argv)}).encode() + b"\n")
+        yield
+    finally:
+        _HELD.discard(fd)
+        os.close(fd)   # releases the lock; the file stays (removing it would race with the next run)
+
+
+def _owner_text(owner: str) -> str:
+    try:
+        o = json.loads(owner)
+        return f"pid {o['pid']} on {o['host']}, started {o['started']}: {o.get('command', '')}".rstrip(": ")
+    except (ValueError, KeyError, TypeError):
+        return "its owner did not say who it is"
+
+
+def _reason(e: BaseException) -> str:
+    """One line on why the study stopped."""
+    if isinstance(e, OSError) and e.strerror:
+        return f"cannot write {e.filename}: {e.strerror}" if e.filename else f"{e.strerror}"
+    return f"{type(e).__name__}: {e}"
+
+
 def run_study(study: Study | str | Path, out: str | Path | None = None, *, jobs: int | None = None,
               progress: bool = True, force: bool = False, plots: bool | None = None,
               log=None, scheduler: str | None = None, report: bool = False) -> StudyResult:
@@ -105,15 +168,23 @@ def run_study(study: Study | str | Path, out: str | Path | None = None, *, jobs:
 
     The cases run in a local process pool of `jobs` workers, or, given the `scheduler`
     address of a dask.distributed cluster (``tcp://host:8786``), on its workers
-    (:mod:`sft_harness.cluster`); the bookkeeping is the same."""
+    (:mod:`sft_harness.cluster`); the bookkeeping is the same. The study folder is
+    locked while it runs (StudyLocked if another run has it); StudyFailed if the
+    study could not write its folder (the reason also in ``study.json`` if possible)."""
     if report:  # the runner is below the report: `sft study run` writes it after the study
         raise TypeError("run_study(report=True): the runner does not write the report;"
                         " call sft_harness.report.write_report(result.out) after it")
     say = log or (lambda msg: print(msg, file=sys.stderr))
     st = study if isinstance(study, Study) else load_study(study)
+    out = Path(out) if out is not None else default_out(st)
     backend = _backend(scheduler, jobs, say)  # connects first: a scheduler that cannot be used changes nothing
     try:
-        return _run_study(st, out, backend, progress=progress, force=force, plots=plots, say=say)
+        try:
+            (out / "cases").mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise StudyFailed(f"study {st.name}: {_reason(e)}") from None
+        with study_lock(out):
+            return _run_study(st, out, backend, progress=progress, force=force, plots=plots, say=say)
     finally:
         backend.close()
 
@@ -141,22 +212,34 @@ def _backend(scheduler: str | None, jobs: int | None, say):
     return DaskBackend(scheduler, log=say)
 
 
-def _run_study(st: Study, out: str | Path | None, backend, *, progress: bool, force: bool, plots: bool | None,
-               say) -> StudyResult:
-    from .results import atomic_write
+class _Book:
+    """A study's bookkeeping: the records by label and ``study.json``."""
 
-    out = Path(out) if out is not None else default_out(st)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "cases").mkdir(exist_ok=True)
-    if st.text:
-        atomic_write(out / "study.toml", st.text)
-    plots = st.plots if plots is None else plots
-    ss_from = float(st.report.get("steady_state_from", 0.0))
-    jobs = backend.workers
-    started = _dt.datetime.now().isoformat(timespec="seconds")
-    t_start = time.perf_counter()
+    def __init__(self, st: Study, out: Path, jobs: int):
+        self.st, self.out, self.jobs = st, out, jobs
+        self.records: dict[str, dict[str, Any]] = {}
+        self.started = _dt.datetime.now().isoformat(timespec="seconds")
+        self.t_start = time.perf_counter()
 
-    records: dict[str, dict[str, Any]] = {}
+    def wall(self) -> float:
+        return time.perf_counter() - self.t_start
+
+    def write(self, state: str, wall: float, error: str | None = None) -> None:
+        _write_study_json(self.out, self.st, self.records, state, self.started, wall, self.jobs, error)
+
+    def failed(self, e: BaseException) -> StudyFailed:
+        """The study stopped on `e`: study.json says failed and why, if the disk lets it."""
+        why = _reason(e)
+        try:
+            self.write("failed", self.wall(), why)
+        except OSError as e2:
+            why += f" (and study.json could not say so: {_reason(e2)})"
+        return StudyFailed(f"study {self.st.name} stopped: {why}")
+
+
+def _plan(st: Study, out: Path, book: _Book, force: bool, plots: bool, ss_from: float) -> list[tuple[Case, dict]]:
+    """The cases to run; those whose folder holds a finished run of the same
+    configuration are recorded as kept (their key figures from case.json if current)."""
     todo: list[tuple[Case, dict]] = []
     for c in st.cases:
         folder = _case_folder(out, c)
@@ -170,59 +253,86 @@ def _run_study(st: Study, out: str | Path | None, backend, *, progress: bool, fo
             if figures is None:
                 figures = case_figures(folder, ss_from)
                 write_case_json(folder, c, fp, ss_from, figures, cached.get("wall_s"))
-            records[c.label] = {"label": c.label, "status": "ok", "skipped": True, "error": None,
-                                "figures": figures, "wall_s": cached.get("wall_s")}
+            book.records[c.label] = {"label": c.label, "status": "ok", "skipped": True, "error": None,
+                                     "figures": figures, "wall_s": cached.get("wall_s")}
             continue
         todo.append((c, {"case": c.__dict__.copy(), "folder": str(folder), "plots": plots,
                          "steady_state_from": ss_from, "fingerprint": fp, "resolved": resolved}))
-    _write_study_json(out, st, records, "running", started, 0.0, jobs)
-    if records:
-        say(f"study {st.name}: {len(records)} of {len(st.cases)} cases already finished with the same"
-            f" configuration (skipped; --force reruns them)")
+    return todo
 
-    bar = None
-    if progress and todo:
-        from tqdm import tqdm
-        bar = tqdm(total=len(todo), desc=f"study {st.name}", unit="case", dynamic_ncols=True, file=sys.stderr,
-                   bar_format="{desc}: {n}/{total} cases |{bar}| [{elapsed}<{remaining}] {postfix}")
-    write = (bar.write if bar is not None else say)
-    n_failed = 0
 
-    def finished(rec: dict[str, Any]) -> None:
-        nonlocal n_failed
-        records[rec["label"]] = rec
+class _Progress:
+    """The progress bar over the cases (tqdm) and one line per finished case."""
+
+    def __init__(self, st: Study, book: _Book, total: int, show: bool, say):
+        self.st, self.book, self.n_failed = st, book, 0
+        self.bar = None
+        if show and total:
+            from tqdm import tqdm
+            self.bar = tqdm(total=total, desc=f"study {st.name}", unit="case", dynamic_ncols=True, file=sys.stderr,
+                            bar_format="{desc}: {n}/{total} cases |{bar}| [{elapsed}<{remaining}] {postfix}")
+        self.write = self.bar.write if self.bar is not None else say
+
+    def finished(self, rec: dict[str, Any]) -> None:
+        """A case ended: its line, the bar, and study.json rewritten."""
+        self.book.records[rec["label"]] = rec
         if rec["status"] != "ok":
-            n_failed += 1
+            self.n_failed += 1
             first = (rec.get("error") or "").splitlines()[0][:200] if rec.get("error") else ""
-            write(f"  FAILED {rec['label']} ({rec.get('stage')}): {first}")
+            self.write(f"  FAILED {rec['label']} ({rec.get('stage')}): {first}")
         else:
-            write(f"  ok     {rec['label']} ({rec.get('wall_s', 0):.1f} s)")
-        if bar is not None:
-            bar.set_postfix_str(f"{n_failed} failed" if n_failed else "")
-            bar.update(1)
-        _write_study_json(out, st, records, "running", started, time.perf_counter() - t_start, jobs)
+            self.write(f"  ok     {rec['label']} ({rec.get('wall_s', 0):.1f} s)")
+        if self.bar is not None:
+            self.bar.set_postfix_str(f"{self.n_failed} failed" if self.n_failed else "")
+            self.bar.update(1)
+        self.book.write("running", self.book.wall())
 
-    interrupted = False
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def _run_study(st: Study, out: Path, backend, *, progress: bool, force: bool, plots: bool | None,
+               say) -> StudyResult:
+    from .results import atomic_write
+
+    book = _Book(st, out, backend.workers)
+    try:
+        if st.text:
+            atomic_write(out / "study.toml", st.text)
+        todo = _plan(st, out, book, force, st.plots if plots is None else plots,
+                     float(st.report.get("steady_state_from", 0.0)))
+        book.write("running", 0.0)
+        if book.records:
+            say(f"study {st.name}: {len(book.records)} of {len(st.cases)} cases already finished with the same"
+                f" configuration (skipped; --force reruns them)")
+        interrupted = _run_cases(st, book, backend, todo, progress, say)
+        wall = book.wall()
+        state = "interrupted" if interrupted else ("failed cases" if any(r["status"] != "ok" for r in
+                                                                          book.records.values()) else "complete")
+        atomic_write(out / "study.md", summary_markdown(st, book.records, wall, state))
+        book.write(state, wall)
+    except Exception as e:  # a full disk, a read-only folder, a bug: study.json says so, one line here
+        raise book.failed(e) from e
+    return StudyResult(st, out, book.records, wall, interrupted)
+
+
+def _run_cases(st: Study, book: _Book, backend, todo: list[tuple[Case, dict]], progress: bool, say) -> bool:
+    """Hand the cases to the backend; True if interrupted (Ctrl-C)."""
+    bar = _Progress(st, book, len(todo), progress, say)
     if todo:  # import once here: forked workers start with everything loaded
         from . import evaluate, plots as _plots, results as _results  # noqa: F401
         import scipy.io  # noqa: F401
     try:
         if todo:
-            backend.run(todo, finished, write)
+            backend.run(todo, bar.finished, bar.write)
     except KeyboardInterrupt:
-        interrupted = True
-        write(f"study {st.name}: interrupted; {len(records)} cases finished and kept."
-              " Run the same command again to resume.")
+        bar.write(f"study {st.name}: interrupted; {len(book.records)} cases finished and kept."
+                  " Run the same command again to resume.")
+        return True
     finally:
-        if bar is not None:
-            bar.close()
-    wall = time.perf_counter() - t_start
-    state = "interrupted" if interrupted else ("failed cases" if any(r["status"] != "ok" for r in records.values())
-                                               else "complete")
-    _write_study_json(out, st, records, state, started, wall, jobs)
-    result = StudyResult(st, out, records, wall, interrupted)
-    atomic_write(out / "study.md", summary_markdown(st, records, wall, state))
-    return result
+        bar.close()
+    return False
 
 
 def _execute(todo: list[tuple[Case, dict]], jobs: int, finished, write) -> None:
@@ -244,7 +354,7 @@ def _execute(todo: list[tuple[Case, dict]], jobs: int, finished, write) -> None:
         width = 1 if alone else jobs
         broken = False
         with cf.ProcessPoolExecutor(max_workers=width, mp_context=ctx, initializer=init_worker,
-                                    initargs=(stop,)) as ex:
+                                    initargs=(stop, os.getpid(), tuple(_HELD))) as ex:
             futures = {ex.submit(run_case, task): label for label, task in batch.items()}
             try:
                 for fut in cf.as_completed(futures):
@@ -259,8 +369,8 @@ def _execute(todo: list[tuple[Case, dict]], jobs: int, finished, write) -> None:
                                "error": f"{type(e).__name__}: {e}", "folder": batch[label]["folder"]}
                     pending.pop(label, None)
                     finished(rec)
-            except KeyboardInterrupt:  # the cases running stop (they got the signal too) or finish;
-                stop.set()              # the queued ones start nothing
+            except BaseException:  # Ctrl-C (the cases running got the signal too) or the study
+                stop.set()         # stopped: the cases running finish, the queued ones start nothing
                 for f in futures:
                     f.cancel()
                 ex.shutdown(wait=False, cancel_futures=True)

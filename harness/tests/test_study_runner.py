@@ -1,0 +1,206 @@
+"""The study runner under trouble: a second run on the same folder, a full disk or a
+read-only folder, and a study killed with SIGKILL mid-way and resumed.
+
+The kill and the concurrent run use the smoke study (two 16 s cases, no plots) in a
+subprocess, with dist/SftTunnel.fmu (marked needs_tunnel); about a minute on 2 cores.
+The disk tests need no FMU: their cases fail at the configuration, which is enough to
+reach every place the runner writes.
+"""
+
+from __future__ import annotations
+
+import errno
+import json
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+
+from sft_harness import cli, results, study_runner
+from sft_harness.study_summary import finished_ok
+
+needs_tunnel = pytest.mark.needs_tunnel
+SMOKE = ["study", "run", "smoke", "--jobs", "1", "--quiet", "--no-report", "--no-plots"]
+#: The fields of a case folder that hold the wall-clock time of the run, not its results.
+WALL_CLOCK = {"summary.json": [("run", "wall_s"), ("run", "loop_s"), ("run", "realtime_ratio")],
+              "case.json": [("wall_s",), ("figures", "sim_wall_s"), ("figures", "realtime_ratio")]}
+#: scipy.io.savemat writes its creation date into the 116-byte text header of a .mat file.
+MAT_HEADER = 116
+
+
+def _wait(pred, timeout: float, what: str) -> None:
+    t0 = time.monotonic()
+    while not pred():
+        if time.monotonic() - t0 > timeout:
+            pytest.fail(f"timed out after {timeout:g} s waiting for {what}")
+        time.sleep(0.05)
+
+
+def _study_json(out: Path) -> dict:
+    try:
+        return json.loads((out / "study.json").read_text())
+    except (OSError, ValueError):
+        return {}
+
+
+def _start(out: Path, argv: list[str] = SMOKE) -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-m", "sft_harness", *argv, "--out", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def _children(pid: int) -> list[int]:
+    try:
+        return [int(x) for x in Path(f"/proc/{pid}/task/{pid}/children").read_text().split()]
+    except OSError:
+        return []
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state not in ("Z", "X")   # a zombie nobody reaps is dead
+
+
+def _results_of(case: Path) -> dict[str, bytes | dict]:
+    """A case folder's files: bytes, but the wall-clock fields and the .mat header dropped."""
+    out: dict[str, bytes | dict] = {}
+    for p in sorted(case.rglob("*")):
+        if not p.is_file():
+            continue
+        rel = str(p.relative_to(case))
+        data = p.read_bytes()
+        if rel in WALL_CLOCK:
+            d = json.loads(data)
+            for path in WALL_CLOCK[rel]:
+                node = d
+                for k in path[:-1]:
+                    node = node[k]
+                assert path[-1] in node, f"{rel}: no {'.'.join(path)}"
+                node.pop(path[-1])
+            out[rel] = d
+        else:
+            out[rel] = data[MAT_HEADER:] if rel.endswith(".mat") else data
+    return out
+
+
+@needs_tunnel
+def test_a_study_killed_mid_way_resumes_to_the_results_of_an_uninterrupted_run(tmp_path, tunnel_fmu):
+    argv = [x for x in SMOKE if x != "--no-plots"]   # with the plots: more to compare, and longer cases
+    ref, out = tmp_path / "uninterrupted", tmp_path / "killed"
+    assert cli.main([*argv, "--out", str(ref)]) == 0
+    proc = _start(out, argv)
+    try:
+        _wait(lambda: _study_json(out).get("counts", {}).get("ok") == 1, 180, "the first case to finish")
+        workers = _children(proc.pid)
+        os.kill(proc.pid, signal.SIGKILL)       # mid-way: the second case is running
+        proc.wait(10)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert _study_json(out)["state"] == "running" and workers
+    _wait(lambda: not any(_alive(w) for w in workers), 10, f"the killed study's workers {workers} to end")
+    assert not finished_ok(out / "cases" / "lc8-v100"), "the second case finished before the kill"
+    t0 = time.monotonic()
+    assert cli.main([*argv, "--out", str(out)]) == 0   # not refused: the lock went with the killed run
+    assert time.monotonic() - t0 < 120
+    sj = _study_json(out)
+    assert sj["state"] == "complete" and sj["counts"]["skipped"] == 1 and sj["counts"]["ok"] == 2
+    for case in ("lc1-v100", "lc8-v100"):
+        a, b = _results_of(ref / "cases" / case), _results_of(out / "cases" / case)
+        assert sorted(a) == sorted(b), case
+        for name in a:
+            assert a[name] == b[name], f"{case}/{name} differs from the uninterrupted run"
+
+
+@needs_tunnel
+def test_a_second_run_on_the_same_folder_is_refused_and_names_the_owner(tmp_path, tunnel_fmu, capsys):
+    out = tmp_path / "study"
+    proc = _start(out)
+    try:
+        _wait(lambda: _study_json(out).get("state") == "running", 120, "the first run to start")
+        assert cli.main([*SMOKE, "--out", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert f"is in use by another study run (pid {proc.pid} on " in err, err
+        assert "study run smoke --jobs 1" in err   # the owner's command line
+        _, first_err = proc.communicate(timeout=300)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == 0, first_err
+    sj = _study_json(out)
+    assert sj["state"] == "complete" and sj["counts"]["ok"] == 2
+    assert not list(out.glob("cases/*/error.txt"))
+    assert cli.main([*SMOKE, "--out", str(out)]) == 0   # once it ended, the folder is free
+    capsys.readouterr()
+
+
+def _failing_study(tmp_path: Path) -> Path:
+    f = tmp_path / "typo.toml"
+    f.write_text(textwrap.dedent("""\
+        name = "typo"
+        base = "lc1"
+        [set]
+        "run.duraton" = 1.0
+        [axes]
+        speed = { key = "trains.speed", values = [50.0, 100.0] }
+        """))
+    return f
+
+
+def _fail_writes(monkeypatch, err: int, which: str, nth: int) -> list[str]:
+    """results.atomic_write raises OSError(err) for the nth write of a file named `which`
+    ("*" any file, from the nth write on); returns the paths it refused."""
+    real = results.atomic_write
+    seen, refused = {"n": 0}, []
+
+    def fake(path, *a, **kw):
+        path = Path(path)
+        if which in ("*", path.name):
+            seen["n"] += 1
+            if seen["n"] == nth or (which == "*" and seen["n"] >= nth):
+                refused.append(str(path))
+                raise OSError(err, os.strerror(err), str(path))
+        return real(path, *a, **kw)
+
+    monkeypatch.setattr(results, "atomic_write", fake)
+    return refused
+
+
+def test_a_full_disk_mid_study_says_failed_in_study_json_and_one_line(tmp_path, monkeypatch, capsys):
+    out = tmp_path / "out"
+    refused = _fail_writes(monkeypatch, errno.ENOSPC, "study.json", 2)   # the update after the first case
+    rc = cli.main(["study", "run", str(_failing_study(tmp_path)), "--out", str(out), "--jobs", "1", "--quiet",
+                   "--no-report"])
+    err = capsys.readouterr().err
+    assert rc == 1 and refused == [str(out / "study.json")]
+    assert "Traceback" not in err
+    lines = [x for x in err.splitlines() if x.startswith("study run:")]
+    assert lines == [f"study run: study typo stopped: cannot write {out / 'study.json'}: No space left on device"]
+    sj = _study_json(out)
+    assert sj["state"] == "failed" and "No space left on device" in sj["error"]
+
+
+def test_a_read_only_folder_is_one_line_and_no_traceback(tmp_path, monkeypatch, capsys):
+    out = tmp_path / "out"
+    refused = _fail_writes(monkeypatch, errno.EROFS, "*", 1)   # nothing can be written
+    rc = cli.main(["study", "run", str(_failing_study(tmp_path)), "--out", str(out), "--quiet", "--no-report"])
+    err = capsys.readouterr().err
+    assert rc == 1 and "Traceback" not in err
+    lines = [x for x in err.splitlines() if x.startswith("study run:")]
+    assert len(lines) == 1 and "Read-only file system" in lines[0], err
+    assert "and study.json could not say so" in lines[0]
+    assert refused[0] == str(out / "study.toml") and not (out / "study.json").exists()
+
+
+def test_the_runner_does_not_write_the_report():
+    with pytest.raises(TypeError, match="does not write the report"):
+        study_runner.run_study("smoke", report=True)
