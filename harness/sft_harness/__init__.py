@@ -14,8 +14,11 @@ Modules:
 - :mod:`sft_harness.run` -- one run from a configuration to a results folder;
 - :mod:`sft_harness.evaluate` -- comfort, serviceability and independent checks;
 - :mod:`sft_harness.results`, :mod:`sft_harness.plots` -- the results folder and its plots;
-- :mod:`sft_harness.study`, :mod:`sft_harness.report` -- studies (many runs in
-  parallel, resumable) and their Markdown/HTML reports;
+- :mod:`sft_harness.study_definition`, :mod:`sft_harness.study_case`,
+  :mod:`sft_harness.study_runner` (with :mod:`sft_harness.cluster`),
+  :mod:`sft_harness.study_summary` -- studies: their definition, one case, running many
+  in parallel (resumable), their key figures; :mod:`sft_harness.report` their
+  Markdown/HTML reports;
 - :mod:`sft_harness.comfort` -- Sperling, motion sickness and EN 12299 metrics;
 - :mod:`sft_harness.rigid_track` -- the train car over a rigid track;
 - :mod:`sft_harness.packaging` -- building and packaging the FMUs;
