@@ -17,6 +17,10 @@ failed case keeps its ``error.txt`` and the others go on. After every case
 ``<out>/study.json`` is rewritten, at the end ``<out>/study.md``
 (:func:`sft_harness.study_summary.summary_markdown`). The report is written by the
 command line (``sft study run``) after this, by :mod:`sft_harness.report`.
+
+One run owns a study folder at a time (:func:`study_lock`); when the runner cannot
+write its own files (a full disk, a read-only folder) the study stops with
+:class:`StudyFailed` and ``study.json`` says why, where the disk lets it.
 """
 
 from __future__ import annotations
