@@ -104,7 +104,7 @@ def init_worker(stop, parent: int | None = None, inherited: tuple[int, ...] = ()
             os.close(fd)
         except OSError:
             pass
-    if parent is not None:
+    if parent is not None and os.getppid() == parent:  # forked by the study itself (not a forkserver's)
         _die_with(parent)
 
 
