@@ -100,8 +100,6 @@ def check_group(name: str) -> str:
 
 def case_figures(folder: Path, steady_state_from: float = 0.0) -> dict[str, Any]:
     """The key figures of a finished (or failed) case folder."""
-    import numpy as np
-
     s = _read_json(folder / "summary.json") or {}
     run = s.get("run", {})
     out: dict[str, Any] = {"status": run.get("status", "failed"), "duration_s": run.get("duration_s"),
@@ -112,6 +110,23 @@ def case_figures(folder: Path, steady_state_from: float = 0.0) -> dict[str, Any]
     out["checks_passed"] = sum(1 for c in checks if c.get("passed"))
     out["checks_failed"] = [f"{c['name']} at {c['where']}: {c['value']:.4g} > {c['limit']:.4g} {c['units']}"
                             for c in checks if not c.get("passed")]
+    out["check_groups"] = _check_groups(checks)
+    t_fig = s.get("tunnel") or {}
+    calc = t_fig.get("calculated") or {}
+    out["tunnel"] = {k: _finite(calc.get(k)) for k in ("static.heave_midspan", "static.heave_max",
+                                                      "static.sway_midspan", "sway.frequency_wet[1]",
+                                                      "heave.frequency_wet[1]")}
+    out["tunnel"]["cable_min_tension_N"] = _finite(t_fig.get("cable_min_tension_N"))
+    out["tunnel"]["cable_slack"] = calc.get("cables.slack_ever")
+    out["cars"] = {label: _car_figures(car) for label, car in (s.get("cars") or {}).items()}
+    out["midspan"] = _midspan_figures(folder, s, steady_state_from)
+    out["profile"] = profile_figures(folder)
+    return out
+
+
+def _check_groups(checks: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
+    """Per check family: passed, and its worst value (the largest share of an upper
+    limit, or the lowest value of a lower bound) and where."""
     groups: dict[str, dict[str, Any]] = {}
     for c in checks:
         g = groups.setdefault(check_group(c["name"]), {"passed": True, "worst_ratio": None, "value": None,
@@ -124,51 +139,50 @@ def case_figures(folder: Path, steady_state_from: float = 0.0) -> dict[str, Any]
                 g.update(worst_ratio=ratio, value=c["value"], where=c.get("where", ""))
         elif g["value"] is None or c["value"] < g["value"]:  # a lower bound (wheel force > 0, no slack)
             g.update(value=c["value"], where=c.get("where", ""))
-    out["check_groups"] = groups
-    t_fig = s.get("tunnel") or {}
-    calc = t_fig.get("calculated") or {}
-    out["tunnel"] = {k: _finite(calc.get(k)) for k in ("static.heave_midspan", "static.heave_max",
-                                                      "static.sway_midspan", "sway.frequency_wet[1]",
-                                                      "heave.frequency_wet[1]")}
-    out["tunnel"]["cable_min_tension_N"] = _finite(t_fig.get("cable_min_tension_N"))
-    out["tunnel"]["cable_slack"] = calc.get("cables.slack_ever")
-    cars = s.get("cars") or {}
-    out["cars"] = {}
-    for label, car in cars.items():
-        cf_ = car.get("comfort") or {}
-        rep = cf_.get("report") or {}
-        sp = rep.get("sperling") or {}
-        fig = {"speed_m_s": car.get("speed_m_s"), "window_s": cf_.get("window_s"),
-               "body_az_max_abs_m_s2": car.get("body_az_max_abs_m_s2"),
-               "body_ay_max_abs_m_s2": car.get("body_ay_max_abs_m_s2"),
-               "wheel_Fz_min_N": car.get("wheel_Fz_min_N"), "wheel_Fz_max_N": car.get("wheel_Fz_max_N"),
-               "skipped": cf_.get("skipped")}
-        for ch, idx in (("az_centre", "quality"), ("az_centre", "comfort_vertical"), ("ay_centre", "comfort_lateral"),
-                        ("az_front", "quality"), ("az_rear", "quality"), ("az_front", "comfort_vertical"),
-                        ("az_rear", "comfort_vertical")):
-            d = (sp.get(ch) or {}).get(idx) or {}
-            if d:
-                fig[f"W_{idx}_{ch}"] = _finite(d.get("line_sum"))
-                fig[f"W_{idx}_{ch}_thesis"] = _finite(d.get("line_sum_thesis"))
-                fig[f"W_{idx}_{ch}_psd"] = _finite(d.get("psd"))
-        mt, mi = rep.get("msdv_thesis") or {}, rep.get("msdv_iso") or {}
-        fig.update(msdv_thesis=_finite(mt.get("msdv")), ir_thesis=_finite(mt.get("ir")),
-                   vi_thesis=_finite(mt.get("vi")), msdv_iso=_finite(mi.get("msdv")),
-                   vi_iso_percent=_finite(mi.get("vi_percent")), wf_rms_vertical=_finite(rep.get("wf_rms_vertical")),
-                   wf_rms_lateral=_finite(rep.get("wf_rms_lateral")),
-                   n_mv=_finite((rep.get("en12299") or {}).get("n_mv")))
-        out["cars"][label] = fig
-    # midspan extremes from the recorded series
+    return groups
+
+
+def _car_figures(car: Mapping[str, Any]) -> dict[str, Any]:
+    """One car's comfort figures from its summary.json entry."""
+    cf_ = car.get("comfort") or {}
+    rep = cf_.get("report") or {}
+    sp = rep.get("sperling") or {}
+    fig = {"speed_m_s": car.get("speed_m_s"), "window_s": cf_.get("window_s"),
+           "body_az_max_abs_m_s2": car.get("body_az_max_abs_m_s2"),
+           "body_ay_max_abs_m_s2": car.get("body_ay_max_abs_m_s2"),
+           "wheel_Fz_min_N": car.get("wheel_Fz_min_N"), "wheel_Fz_max_N": car.get("wheel_Fz_max_N"),
+           "skipped": cf_.get("skipped")}
+    for ch, idx in (("az_centre", "quality"), ("az_centre", "comfort_vertical"), ("ay_centre", "comfort_lateral"),
+                    ("az_front", "quality"), ("az_rear", "quality"), ("az_front", "comfort_vertical"),
+                    ("az_rear", "comfort_vertical")):
+        d = (sp.get(ch) or {}).get(idx) or {}
+        if d:
+            fig[f"W_{idx}_{ch}"] = _finite(d.get("line_sum"))
+            fig[f"W_{idx}_{ch}_thesis"] = _finite(d.get("line_sum_thesis"))
+            fig[f"W_{idx}_{ch}_psd"] = _finite(d.get("psd"))
+    mt, mi = rep.get("msdv_thesis") or {}, rep.get("msdv_iso") or {}
+    fig.update(msdv_thesis=_finite(mt.get("msdv")), ir_thesis=_finite(mt.get("ir")),
+               vi_thesis=_finite(mt.get("vi")), msdv_iso=_finite(mi.get("msdv")),
+               vi_iso_percent=_finite(mi.get("vi_percent")), wf_rms_vertical=_finite(rep.get("wf_rms_vertical")),
+               wf_rms_lateral=_finite(rep.get("wf_rms_lateral")),
+               n_mv=_finite((rep.get("en12299") or {}).get("n_mv")))
+    return fig
+
+
+def _midspan_figures(folder: Path, s: Mapping[str, Any], steady_state_from: float) -> dict[str, Any]:
+    """Midspan extremes from the recorded series (the monitor nearest L/2)."""
+    import numpy as np
+
     L = _length(folder)
     k = midspan_monitor(s, L)
-    out["midspan"] = {}
+    mid: dict[str, Any] = {}
     if k is not None and ((folder / "timeseries.mat").exists() or (folder / "timeseries.csv").exists()):
         qs = ("w_y", "w_z", "phi", "a_y", "a_z")
         names = [f"tunnel:monitor[{k}].{q}" for q in qs]
         try:
             ch = load_channels(folder, names)
         except Exception as e:  # a damaged series: say so, keep the rest
-            out["midspan"] = {"error": f"{type(e).__name__}: {e}"}
+            mid = {"error": f"{type(e).__name__}: {e}"}
             ch = {}
         t = ch.get("t")
         for q, n in zip(qs, names):
@@ -176,17 +190,16 @@ def case_figures(folder: Path, steady_state_from: float = 0.0) -> dict[str, Any]
                 continue
             y = ch[n]
             ss = y[t >= steady_state_from] if np.any(t >= steady_state_from) else y
-            out["midspan"][q] = {"min": float(y.min()), "max": float(y.max()), "start": float(y[0]),
-                                 "max_abs": float(np.max(np.abs(y))),
-                                 "steady_min": float(ss.min()), "steady_max": float(ss.max()),
-                                 "steady_half_range": float((ss.max() - ss.min()) / 2),
-                                 "steady_mean": float(ss.mean()),
-                                 "dynamic_max_abs": float(np.max(np.abs(y - y[0]))),
-                                 "t_dynamic_max": float(t[int(np.argmax(np.abs(y - y[0])))])}
-        out["midspan"]["monitor"] = k
-        out["midspan"]["steady_state_from_s"] = steady_state_from
-    out["profile"] = profile_figures(folder)
-    return out
+            mid[q] = {"min": float(y.min()), "max": float(y.max()), "start": float(y[0]),
+                      "max_abs": float(np.max(np.abs(y))),
+                      "steady_min": float(ss.min()), "steady_max": float(ss.max()),
+                      "steady_half_range": float((ss.max() - ss.min()) / 2),
+                      "steady_mean": float(ss.mean()),
+                      "dynamic_max_abs": float(np.max(np.abs(y - y[0]))),
+                      "t_dynamic_max": float(t[int(np.argmax(np.abs(y - y[0])))])}
+        mid["monitor"] = k
+        mid["steady_state_from_s"] = steady_state_from
+    return mid
 
 
 def profile_figures(folder: Path) -> dict[str, Any]:
