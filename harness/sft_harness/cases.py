@@ -16,7 +16,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from . import study as studymod
+from . import study_definition, study_summary
 from .result_types import KeyFigures, RunSummary, StudyIndex, key_figures, read_study, read_summary
 from .thesis_claims import CLAIMS
 
@@ -91,7 +91,7 @@ class CaseData:
             if car:
                 names += [f"{car}:body.{q}" for q in ("az", "ay")]
             try:
-                raw = studymod.load_channels(self.folder, names)
+                raw = study_summary.load_channels(self.folder, names)
             except Exception:
                 raw = {}
             out = {"t": raw.get("t", np.zeros(0))}
@@ -144,17 +144,17 @@ def read_index(folder: Path) -> StudyIndex:
     return read_study(path)
 
 
-def _study(index: StudyIndex, folder: Path) -> studymod.Study:
+def _study(index: StudyIndex, folder: Path) -> study_definition.Study:
     """The study definition as the index recorded it."""
-    cases = [studymod.Case(label=c.label, base=c.base or "", group=c.group or "", values=c.values or {},
+    cases = [study_definition.Case(label=c.label, base=c.base or "", group=c.group or "", values=c.values or {},
                            sets=c.set or {}, inline=c.config or {}, study=index.name or "") for c in index.cases]
-    return studymod.Study(name=index.name or folder.name, description=index.description or "",
+    return study_definition.Study(name=index.name or folder.name, description=index.description or "",
                           path=Path(index.definition) if index.definition else None, cases=cases,
-                          axes=[studymod.Axis(a.name, a.values, a.keys or []) for a in index.axes],
+                          axes=[study_definition.Axis(a.name, a.values, a.keys or []) for a in index.axes],
                           report=index.report or {})
 
 
-def load_cases(folder: Path) -> tuple[StudyIndex, list[CaseData], studymod.Study]:
+def load_cases(folder: Path) -> tuple[StudyIndex, list[CaseData], study_definition.Study]:
     """The study index, its cases as the report reads them, and the study definition."""
     index = read_index(folder)
     ss_from = float((index.report or {}).get("steady_state_from", 0.0))
@@ -164,14 +164,14 @@ def load_cases(folder: Path) -> tuple[StudyIndex, list[CaseData], studymod.Study
         cf = folder / (c.folder or f"cases/{c.label}")
         fig = c.figures
         if not to_plain(fig) and (cf / "summary.json").exists():  # an index written before the case finished
-            fig = key_figures(studymod.case_figures(cf, ss_from), f"{cf}: key figures")
+            fig = key_figures(study_summary.case_figures(cf, ss_from), f"{cf}: key figures")
         status = c.status
-        if status in (None, "pending") and studymod.finished_ok(cf):
+        if status in (None, "pending") and study_summary.finished_ok(cf):
             status = "ok"
         figures[c.label] = fig or KeyFigures()
         records[c.label] = {"status": status, "skipped": c.skipped, "error": c.error, "wall_s": c.wall_s,
                             "figures": to_plain(fig)}
-    rows = {r["label"]: r for r in studymod.summary_rows(st, records)}
+    rows = {r["label"]: r for r in study_summary.summary_rows(st, records)}
     out = []
     for c in index.cases:
         cf = folder / (c.folder or f"cases/{c.label}")

@@ -20,11 +20,11 @@ from typing import Any, Mapping
 
 from . import sections
 from .sections import overview
-from . import study as studymod
+from . import study_definition
 from .cases import CaseData, identify_lc, lc_name, load_cases  # noqa: F401 (the report's readers)
 from .render import Doc, heading_anchor, rel as _rel, to_html, to_markdown
 from .result_types import StudyIndex
-from .study import THESIS_SPERLING_FACTOR, _f
+from .study_summary import THESIS_SPERLING_FACTOR, _f
 from .thesis_claims import CLAIMS
 
 
@@ -37,7 +37,7 @@ NOT_IN_SUITE = {"smoke"}
 
 def suite_studies() -> list[str]:
     """The shipped studies of the suite, in its order."""
-    shipped = studymod.list_studies()
+    shipped = study_definition.list_studies()
     return [n for n in SUITE if n in shipped] + [n for n in shipped if n not in SUITE and n not in NOT_IN_SUITE]
 
 
@@ -76,7 +76,7 @@ def section_names(rep: Mapping[str, Any]) -> list[str]:
     return [names] if isinstance(names, str) else list(names)
 
 
-def build_study_sections(folder: Path) -> tuple[StudyIndex, list[CaseData], studymod.Study,
+def build_study_sections(folder: Path) -> tuple[StudyIndex, list[CaseData], study_definition.Study,
                                                 list["sections.Section"], float]:
     """Read a study folder and build its sections (the load-case one and/or the study's own)."""
     sj, cases, st = load_cases(folder)
@@ -230,15 +230,6 @@ def _checks_cell(r: Mapping[str, Any]) -> str:
         return "-"
     ok = r["checks_passed"] == r["checks_total"]
     return f"{'pass' if ok else 'FAIL'} {r['checks_passed']}/{r['checks_total']}"
-
-
-def main(argv: list[str] | None = None) -> int:
-    """``python -m sft_harness.report DIR`` (the same as ``python -m sft_harness.study report DIR``)."""
-    return studymod.main(["report", *(argv if argv is not None else __import__("sys").argv[1:])])
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
 
 
 # --------------------------------------------------------------------------------------

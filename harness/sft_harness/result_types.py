@@ -37,10 +37,11 @@ class FormatError(ValueError):
     """A results file this package cannot read (newer major version, wrong shape)."""
 
 
-def opt(key: str | None = None) -> Any:
+def opt(key: str | None = None, *, kw_only: bool = False) -> Any:
     """A field that a file may leave out: None when absent (as ``dict.get``), and left out
-    again when written."""
-    return field(default=None, metadata={"key": key} if key else {})
+    again when written. `kw_only` lets an optional key stand among required ones (the
+    file's key order is the declaration order either way)."""
+    return field(default=None, kw_only=kw_only, metadata={"key": key} if key else {})
 
 
 @dataclass
@@ -374,7 +375,8 @@ class StudyIndex(Record):
     name: str
     description: str
     definition: str | None
-    state: str                           # running, complete, interrupted, ...
+    state: str                           # running, complete, interrupted, failed, ...
+    error: str | None = opt(kw_only=True)  # why the study stopped (state "failed")
     started: str
     updated: str
     wall_s: float

@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from . import ROOT
-from . import study as studymod
+from . import study_definition, study_runner
 from .report import NOT_IN_SUITE, SUITE, suite_studies  # noqa: F401 (the suite's order)
 
 NAME = "all"
@@ -38,13 +38,13 @@ def run_suite(out: str | Path | None = None, *, reduced: bool = False, jobs: int
     for i, name in enumerate(names, start=1):
         rec: dict[str, Any] = {"status": "failed"}
         try:
-            st = studymod.load_study(name)
+            st = study_definition.load_study(name)
             if reduced:
-                st = studymod.reduced(st)
+                st = study_definition.reduced(st)
             say(f"[{i}/{len(names)}] study {st.name}: {len(st.cases)} cases")
             kw = {"scheduler": scheduler} if scheduler else {}
-            res = studymod.run_study(st, root / st.name, jobs=jobs, progress=progress, force=force, plots=plots,
-                                     report=False, **kw)
+            res = study_runner.run_study(st, root / st.name, jobs=jobs, progress=progress, force=force, plots=plots,
+                                         **kw)
             rec.update(status="ok" if not res.failed else "failed cases", folder=str(res.out), ran=len(res.ran),
                        kept=len(res.skipped), failed=list(res.failed), wall_s=res.wall_s)
             if res.interrupted:

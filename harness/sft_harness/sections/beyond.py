@@ -46,7 +46,7 @@ from . import common as cm
 from .common import car_speed, tunnel_length  # noqa: F401 (re-exported)
 from .common import tunnel_calculated as calc
 from .. import result_types as rt
-from .. import study as studymod
+from .. import study_summary as studymod
 from ..thesis_claims import CLAIMS
 
 #: The thesis' Sperling indices are in m/s², this factor below Sperling's cm/s² scale

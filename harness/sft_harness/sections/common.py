@@ -32,7 +32,7 @@ import numpy as np
 
 from .. import figures
 from .. import result_types as rt
-from .. import study as studymod
+from .. import study_summary as studymod
 
 _CAR = re.compile(r"^car(?:\[(last|\d+)\])?$")
 

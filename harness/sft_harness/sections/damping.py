@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from .base import Context, Section
 from . import common
-from ..study import THESIS_SPERLING_FACTOR
+from ..study_summary import THESIS_SPERLING_FACTOR
 from ..thesis_claims import CLAIMS
 
 POSITIONS = (("centre", "carbody centre"), ("front", "above the front bogie"), ("rear", "above the rear bogie"))

@@ -12,7 +12,7 @@ import numpy as np
 
 from .base import Context, Section
 from . import common
-from ..study import THESIS_SPERLING_FACTOR
+from ..study_summary import THESIS_SPERLING_FACTOR
 from ..thesis_claims import CLAIMS
 
 TABLE_6_2 = tuple(CLAIMS.value("model.table_6_2"))

@@ -19,7 +19,7 @@ import numpy as np
 from .base import Context, Section
 from .. import figures
 from .. import result_types as rt
-from .. import study as studymod
+from .. import study_summary
 from ..cases import CaseData, lc_name
 from ..comfort import en12299_class, sperling_class
 from ..study import THESIS_SPERLING_FACTOR, _f
@@ -871,7 +871,7 @@ def load_case_findings(cases: list[CaseData]) -> dict[str, Any]:
     out["runs"] = len(main)
     out["comfort_failed_runs"] = [c.label for c in main if any(x.startswith("Sperling") for x in
                                                                (c.row.get("checks_failed") or []))]
-    out["failed_checks"] = sorted({studymod.check_group(x.split(" at ")[0]) for c in main
+    out["failed_checks"] = sorted({study_summary.check_group(x.split(" at ")[0]) for c in main
                                    for x in (c.row.get("checks_failed") or [])})
     return out
 

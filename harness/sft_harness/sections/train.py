@@ -22,7 +22,7 @@ import numpy as np
 
 from .base import Context, Section
 from . import common as cm
-from .. import study as studymod
+from .. import study_summary as studymod
 from ..thesis_claims import CLAIMS
 
 F = studymod.THESIS_SPERLING_FACTOR
