@@ -38,6 +38,8 @@ from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any, Mapping
 
+import tomlkit
+
 from . import DIST
 
 RIGID = "rigid"
@@ -331,6 +333,8 @@ def _coerce(value: Any, default: Any, where: str) -> Any:
             if default is None and value is None:
                 return None
             raise ConfigError(f"{where}: must be a number, got {value!r}")
+        if abs(value) > _REAL_MAX:  # a TOML integer too large for a float
+            raise ConfigError(f"{where}: must be a finite number, got {value!r}")
         return float(value)
     if isinstance(default, int):
         if isinstance(value, bool) or not isinstance(value, int):
@@ -354,31 +358,75 @@ def _positive(value: float, where: str) -> None:
         raise ConfigError(f"{where}: must be a finite number > 0, got {value!r}")
 
 
-def validate(cfg: Config) -> None:
-    """Checks that need no FMU: values, choices and cross references."""
-    r = cfg.run
+def _finite(value: float | None, where: str, minimum: float | None = None) -> None:
+    """A number that must be finite (TOML reads nan and inf as floats), and >= minimum."""
+    if value is None:
+        return
+    if not math.isfinite(value):
+        raise ConfigError(f"{where}: must be a finite number, got {value!r}")
+    if minimum is not None and value < minimum:
+        raise ConfigError(f"{where}: must be >= {minimum:g}, got {value!r}")
+
+
+def _is_number(x: Any) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _validate_run(r: RunSettings) -> None:
     _positive(r.step, "[run] step")
     _positive(r.record_rate, "[run] record_rate")
+    _finite(r.start_time, "[run] start_time")
+    _finite(r.tail, "[run] tail", minimum=0.0)
     _choice(r.coupling, COUPLINGS, "[run] coupling")
     if isinstance(r.duration, str):
         if r.duration != "auto":
             raise ConfigError(f"[run] duration: a number of seconds or \"auto\", got {r.duration!r}")
-    elif isinstance(r.duration, bool) or not isinstance(r.duration, (int, float)):
+    elif not _is_number(r.duration):
         raise ConfigError(f"[run] duration: a number of seconds or \"auto\", got {r.duration!r}")
     else:
         r.duration = float(r.duration)
         _positive(r.duration, "[run] duration")
     record_every(r.step, r.record_rate)
+
+
+def _validate_window(w: Any) -> None:
+    if w == "crossing":
+        return
+    if not (isinstance(w, list) and len(w) == 2 and all(_is_number(x) and math.isfinite(x) for x in w)
+            and w[1] > w[0]):
+        raise ConfigError("[comfort] window: \"crossing\" or [start, end] in s, finite, with start < end,"
+                          f" got {w!r}")
+
+
+def _validate_train(cfg: Config, tr: Train, where: str) -> None:
+    if tr.vehicle not in cfg.vehicles:
+        raise ConfigError(f"{where}: vehicle {tr.vehicle!r} is not a [vehicles.NAME] table"
+                          f"{nearest(tr.vehicle, cfg.vehicles)} (defined: {', '.join(cfg.vehicles) or 'none'})")
+    if tr.cars < 1:
+        raise ConfigError(f"{where}: cars must be >= 1, got {tr.cars}")
+    if not (math.isfinite(tr.speed) and tr.speed != 0):
+        raise ConfigError(f"{where}: speed must be finite and not zero, got {tr.speed}")
+    if tr.track not in (1, 2):
+        raise ConfigError(f"{where}: track must be 1 or 2, got {tr.track}")
+    _positive(tr.car_length, f"{where} car_length")
+    _finite(tr.entry_time, f"{where} entry_time")
+    _finite(tr.x_start, f"{where} x_start")
+
+
+def validate(cfg: Config) -> None:
+    """Checks that need no FMU: every number finite and in range, choices and cross
+    references."""
+    _validate_run(cfg.run)
     t = cfg.track
     _choice(t.irregularity, IRREGULARITIES, "[track] irregularity")
     _choice(t.applied_by, APPLIED_BY, "[track] applied_by")
+    _finite(t.amplitude, "[track] amplitude")
+    _finite(t.wavelength, "[track] wavelength")
     if t.irregularity != "none":
         _positive(t.wavelength, "[track] wavelength")
     _choice(cfg.comfort.sperling_units, SPERLING_UNITS, "[comfort] sperling_units")
-    w = cfg.comfort.window
-    if w != "crossing" and not (isinstance(w, list) and len(w) == 2
-                                and all(isinstance(x, (int, float)) for x in w) and w[1] > w[0]):
-        raise ConfigError(f"[comfort] window: \"crossing\" or [start, end] in s with start < end, got {w!r}")
+    _validate_window(cfg.comfort.window)
+    _finite(cfg.tunnel.length, "[tunnel] length")
     if cfg.tunnel.fmu == RIGID:
         _positive(cfg.tunnel.length, "[tunnel] length")
     for c in ("sway_interaxis", "heave_interaxis", "span", "sperling_quality_max", "sperling_comfort_max",
@@ -394,21 +442,15 @@ def validate(cfg: Config) -> None:
         if tr.name in names:
             raise ConfigError(f"{where}: name {tr.name!r} is used twice")
         names.add(tr.name)
-        if tr.vehicle not in cfg.vehicles:
-            raise ConfigError(f"{where}: vehicle {tr.vehicle!r} is not a [vehicles.NAME] table"
-                              f"{nearest(tr.vehicle, cfg.vehicles)} (defined: {', '.join(cfg.vehicles) or 'none'})")
-        if tr.cars < 1:
-            raise ConfigError(f"{where}: cars must be >= 1, got {tr.cars}")
-        if not (math.isfinite(tr.speed) and tr.speed != 0):
-            raise ConfigError(f"{where}: speed must be finite and not zero, got {tr.speed}")
-        if tr.track not in (1, 2):
-            raise ConfigError(f"{where}: track must be 1 or 2, got {tr.track}")
-        _positive(tr.car_length, f"{where} car_length")
+        _validate_train(cfg, tr, where)
 
 
 def record_every(step: float, rate: float) -> int:
     """Steps between records; the record rate must be 1/(k h) for a whole k."""
-    k = 1.0 / (rate * step)
+    k = 1.0 / (rate * step) if rate * step > 0 else math.inf
+    if not math.isfinite(k) or k > 2**53:
+        raise ConfigError(f"[run] record_rate: {rate:g} Hz with step h = {step:g} s would record every"
+                          f" {k:g}th step; choose a record rate near 1/h")
     kr = max(1, round(k))
     if abs(k - kr) > 1e-6 * kr:
         raise ConfigError(f"[run] record_rate: {rate:g} Hz is not 1/(k h) for a whole k with step"
@@ -457,16 +499,30 @@ def check_parameters(md, values: Mapping[str, Any], where: str,
     return out
 
 
+#: The largest Real a C double holds (a TOML integer beyond it does not convert).
+_REAL_MAX = 1.7976931348623157e308
+#: fmi2Integer is a C int: a larger value would be cut silently on its way in.
+_INT32 = (-2**31, 2**31 - 1)
+
+
+def _int32(value: int, where: str) -> int:
+    if not _INT32[0] <= value <= _INT32[1]:
+        raise ConfigError(f"{where}: {value} does not fit an FMI Integer ({_INT32[0]} to {_INT32[1]})")
+    return value
+
+
 def _fmi_value(v, value: Any, where: str) -> Any:
     t = v.type
     if t == "Real":
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ConfigError(f"{where}: Real, got {value!r}")
+        if abs(value) > _REAL_MAX or not math.isfinite(value):
+            raise ConfigError(f"{where}: must be a finite number, got {value!r}")
         return float(value)
     if t == "Integer":
         if isinstance(value, bool) or not isinstance(value, int):
             raise ConfigError(f"{where}: Integer, got {value!r}")
-        return value
+        return _int32(value, where)
     if t == "Boolean":
         if not isinstance(value, bool):
             raise ConfigError(f"{where}: Boolean (true or false), got {value!r}")
@@ -484,59 +540,62 @@ def _fmi_value(v, value: Any, where: str) -> Any:
     if t == "String":
         if not isinstance(value, str):
             raise ConfigError(f"{where}: String, got {value!r}")
+        if "\0" in value:  # an FMI String is a C string: it would end there
+            raise ConfigError(f"{where}: a String cannot hold a NUL character, got {value!r}")
         return value
     raise ConfigError(f"{where}: variables of type {t} are not supported")
 
 
 # --------------------------------------------------------------------------------------
-# Writing TOML (the resolved configuration)
+# Writing TOML (the resolved configuration, and every other TOML the harness writes)
 # --------------------------------------------------------------------------------------
+#
+# tomlkit renders every key and value (quoting, escapes, non-ASCII and control
+# characters, nan/inf), so whatever a name holds the file reads back as it was written;
+# this code only chooses the layout: in each table its plain values first, then its
+# tables, then its arrays of tables ([[...]]), each table with its header.
 
 
-def _toml_key(k: str) -> str:
-    return k if k.replace("_", "").replace("-", "").isalnum() else f'"{k}"'
+def _is_array_of_tables(v: Any) -> bool:
+    return isinstance(v, list) and bool(v) and all(isinstance(x, Mapping) for x in v)
 
 
-def _toml_value(v: Any) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, float):
-        if math.isnan(v):
-            return "nan"
-        if math.isinf(v):
-            return "inf" if v > 0 else "-inf"
-        return repr(v)
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+def _toml_value(v: Any) -> Any:
+    """A plain value for tomlkit: tuples as arrays, tables inside arrays inline."""
     if isinstance(v, (list, tuple)):
-        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+        return [_toml_value(x) for x in v]
     if isinstance(v, Mapping):
-        return "{" + ", ".join(f"{_toml_key(k)} = {_toml_value(x)}" for k, x in v.items()) + "}"
-    raise TypeError(f"cannot write {type(v).__name__} to TOML")
+        table = tomlkit.inline_table()
+        table.update({k: _toml_value(x) for k, x in v.items() if x is not None})
+        return table
+    return v
 
 
-def to_toml(data: Mapping[str, Any], _prefix: str = "") -> str:
-    """TOML text of nested dicts, lists of dicts ([[...]]) and scalars (None left out)."""
-    scalars, tables, arrays = [], [], []
-    for k, v in data.items():
-        if v is None:
-            continue
+def _fill(container, data: Mapping[str, Any]) -> None:
+    items = [(str(k), v) for k, v in data.items() if v is not None]
+    plain = [(k, v) for k, v in items if not isinstance(v, Mapping) and not _is_array_of_tables(v)]
+    for k, v in plain:
+        container.add(k, _toml_value(v))
+    for k, v in items:
         if isinstance(v, Mapping):
-            tables.append((k, v))
-        elif isinstance(v, list) and v and all(isinstance(x, Mapping) for x in v):
-            arrays.append((k, v))
-        else:
-            scalars.append(f"{_toml_key(k)} = {_toml_value(v)}")
-    out = "\n".join(scalars) + ("\n" if scalars else "")
-    for k, v in tables:
-        name = f"{_prefix}{_toml_key(k)}"
-        body = to_toml(v, name + ".")
-        head = f"\n[{name}]\n"
-        out += head + body if not body.startswith("\n[") else head + body
-    for k, items in arrays:
-        name = f"{_prefix}{_toml_key(k)}"
-        for item in items:
-            out += f"\n[[{name}]]\n" + to_toml(item, name + ".")
-    return out
+            table = tomlkit.table(is_super_table=False)  # its header written even if it holds only tables
+            _fill(table, v)
+            if v and not any(not isinstance(x, Mapping) and not _is_array_of_tables(x)
+                             for x in v.values() if x is not None):
+                table.trivia.trail = "\n\n"  # such a header stands alone, a blank line after it
+            container.add(k, table)
+    for k, v in items:
+        if _is_array_of_tables(v):
+            aot = tomlkit.aot()
+            for item in v:
+                table = tomlkit.table()
+                _fill(table, item)
+                aot.append(table)
+            container.add(k, aot)
+
+
+def to_toml(data: Mapping[str, Any]) -> str:
+    """TOML text of nested dicts, lists of dicts ([[...]]) and scalars (None left out)."""
+    doc = tomlkit.document()
+    _fill(doc, data)
+    return tomlkit.dumps(doc)
