@@ -47,6 +47,7 @@ def _run(a: argparse.Namespace) -> int:
     from . import run
     from .config import ConfigError
     from .ports import PortContractError
+    from .results import WriteError
 
     try:
         folder = run.run(a.config, a.out, progress=False if a.quiet else None, plots=not a.no_plots,
@@ -54,18 +55,21 @@ def _run(a: argparse.Namespace) -> int:
     except (ConfigError, PortContractError) as e:
         print(f"sft run: {e}", file=sys.stderr)
         return 2
-    except run.RunFailed as e:
+    except (run.RunFailed, WriteError) as e:
         print(f"sft run: {e}", file=sys.stderr)
         return 1
     import json
     s = json.loads((folder.path / "summary.json").read_text())
     failed = [c for c in s["checks"] if not c["passed"]]
+    unknown = s.get("not_evaluated", [])
     print(f"results: {folder.path}")
     print(f"simulated {s['run']['duration_s']:.3g} s in {s['run']['wall_s']:.3g} s"
           f" ({s['run']['realtime_ratio']:.3g}x real time); {len(s['checks'])} checks,"
-          f" {len(failed)} not passed")
+          f" {len(failed)} not passed" + (f", {len(unknown)} not evaluated" if unknown else ""))
     for c in failed[:10]:
         print(f"  not passed: {c['name']} at {c['where']}: {c['value']:.4g} > {c['limit']:.4g} {c['units']}")
+    for c in unknown[:10]:
+        print(f"  not evaluated: {c['name']} at {c['where']}: {c['reason']}")
     return 0
 
 
@@ -146,6 +150,10 @@ def _export_ssp(a: argparse.Namespace) -> int:
     except (ConfigError, PortContractError, ssp.SspError) as e:
         print(f"sft export-ssp: {e}", file=sys.stderr)
         return 2
+    except OSError as e:  # the package could not be written (nothing is left of it)
+        from .results import write_error_of
+        print(f"sft export-ssp: {write_error_of(a.out, e)}", file=sys.stderr)
+        return 1
     if problems:
         print(f"sft export-ssp: {path} does not validate against SSP 1.0:", file=sys.stderr)
         for p in problems:

@@ -83,6 +83,10 @@ class RunSettings:
     #: Rate [Hz] of the recorded time series; 1/(k h) for a whole k, >= 200 Hz for comfort.
     record_rate: float = 200.0
     progress: bool = True
+    #: A reference run of the tunnel without traffic: its trains may stay off the
+    #: tunnel (else such a run is refused before it starts). Written to the resolved
+    #: configuration only when true.
+    tunnel_alone: bool = False
 
 
 @dataclass

@@ -85,20 +85,39 @@ def _limit(name: str, value: float, limit: float, units: str, source: str, where
             "passed": bool(value <= limit), "source": source, "where": where}
 
 
+#: The comfort limit checks of a car, named together when they cannot be evaluated.
+COMFORT_CHECKS = "comfort limits (Sperling, EN 12299 N_MV, illness rating IR, ISO 2631-1 VI)"
+
+
+def comfort_not_evaluated(t: np.ndarray, window: tuple[float, float]) -> str | None:
+    """Why the comfort of a car cannot be evaluated on `window`, and what to change;
+    None if it can."""
+    if t.size < 2:
+        return "nothing recorded"
+    fs = 1.0 / (t[1] - t[0])
+    w0, w1 = window
+    if w0 < t[0] - 0.5 / fs:
+        return (f"the window ({w0:.3f}, {w1:.3f}) s starts before the record ({t[0]:.3f} s): set [run] start_time"
+                f" <= {w0:g} s, or let the car reach the tunnel later (entry_time, x_start)")
+    if w1 > t[-1] + 0.5 / fs:
+        return (f"the record ends at {t[-1]:.3f} s, before the window ({w0:.3f}, {w1:.3f}) s ends:"
+                f" set [run] duration >= {w1 - t[0]:g} s, or \"auto\"")
+    if w1 - w0 < 5.0:
+        return f"the window ({w0:.3f}, {w1:.3f}) s is shorter than the 5 s the metrics need"
+    if fs < comfort.FS_MIN:
+        return f"recorded at {fs:g} Hz; comfort needs >= {comfort.FS_MIN:g} Hz ([run] record_rate)"
+    return None
+
+
 def car_comfort(t: np.ndarray, rec: dict[str, np.ndarray], window: tuple[float, float],
                 settings, checks) -> tuple[dict[str, Any], list[dict[str, Any]]]:
     """evaluate_record on one car's window, the headline indices in the chosen units,
-    and the comfort limit checks."""
-    if t.size < 2:
-        return {"skipped": "nothing recorded"}, []
-    fs = 1.0 / (t[1] - t[0])
+    and the comfort limit checks; ``{"skipped": reason}`` and no checks where the
+    window cannot be evaluated (:func:`comfort_not_evaluated`)."""
+    why = comfort_not_evaluated(t, window)
+    if why is not None:
+        return {"skipped": why}, []
     w0, w1 = window
-    if w1 > t[-1] + 0.5 / fs:
-        return {"skipped": f"the record ends at {t[-1]:.3f} s, before the window ({w0:.3f}, {w1:.3f}) s ends"}, []
-    if w1 - w0 < 5.0:
-        return {"skipped": f"the window ({w0:.3f}, {w1:.3f}) s is shorter than the 5 s the metrics need"}, []
-    if fs < comfort.FS_MIN:
-        return {"skipped": f"recorded at {fs:g} Hz; comfort needs >= {comfort.FS_MIN:g} Hz ([run] record_rate)"}, []
     rep = comfort.evaluate_record(t, rec["body.az"], rec["body.az_front"], rec["body.az_rear"],
                                   rec["body.ay"], window=(w0, w1))
     thesis = settings.sperling_units == "thesis"
@@ -252,6 +271,10 @@ def summarize(outcome) -> dict[str, Any]:
         car["calculated"] = {k: v for k, v in final.items() if k != "contact_lost_latched"
                              and isinstance(v, (int, float, bool))}
         car["comfort"] = comfort_out
+        if "skipped" in comfort_out:
+            summary.setdefault("not_evaluated", []).append(
+                {"name": COMFORT_CHECKS, "status": "not evaluated", "reason": comfort_out["skipped"],
+                 "where": cp.label})
         summary["checks"] += [{**c, "where": f"{cp.label} {c['where']}"} for c in lims]
         summary["checks"].append({"name": "wheel contact (no force <= 0)", "value": float(fz.min()), "limit": 0.0,
                                   "units": "N", "passed": bool(fz.min() > 0.0 and not lost_flag),
@@ -273,5 +296,7 @@ def summarize(outcome) -> dict[str, Any]:
                                            if isinstance(v, (int, float, bool, str))
                                            and ports.parse_profile(k) is None and ports.parse_monitor(k) is None}
         summary["tunnel"]["monitors_x_m"] = {str(k): x for k, x in sorted(ch.x.items())}
-    summary["passed"] = bool(not outcome.error and all(c["passed"] for c in summary["checks"]))
+    # a check that could not be evaluated has not passed
+    summary["passed"] = bool(not outcome.error and all(c["passed"] for c in summary["checks"])
+                             and not summary.get("not_evaluated"))
     return _scalars(summary)

@@ -22,6 +22,7 @@ from __future__ import annotations
 import contextlib
 import csv
 import datetime as _dt
+import errno
 import io
 import json
 import os
@@ -37,29 +38,46 @@ from .config import ConfigError, to_toml
 from .ports import PortContractError
 
 
-def atomic_write(path: Path, data: bytes | str) -> Path:
-    """Write `data` to `path` through a temporary file and a rename."""
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.tmp")
-    with open(tmp, "wb") as f:
-        f.write(data.encode() if isinstance(data, str) else data)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
-    return path
+class WriteError(OSError):
+    """A file that could not be written (a full disk, a read-only folder, a folder in
+    the way); its message names the file and the reason in one line."""
+
+    def __str__(self) -> str:
+        return f"cannot write {self.filename}: {self.strerror or 'unknown error'}"
+
+
+def write_error_of(path: Path, e: OSError) -> WriteError:
+    return e if isinstance(e, WriteError) else WriteError(e.errno, e.strerror or str(e), str(path))
 
 
 @contextlib.contextmanager
 def atomic_path(path: Path) -> Iterator[Path]:
-    """A temporary path to write to (by a library); renamed to `path` on success."""
+    """A temporary path beside `path` to write to; renamed to `path` on success and
+    removed on any failure (so a file that exists is complete, and nothing is left
+    behind). An OSError comes out as a :class:`WriteError` naming `path`."""
     path = Path(path)
-    tmp = path.with_name(f".tmp.{path.name}")
+    tmp = path.with_name(f".{path.name}.tmp")
     try:
+        if path.is_dir():
+            raise IsADirectoryError(errno.EISDIR, "it is a folder", str(path))
         yield tmp
         os.replace(tmp, path)
+    except OSError as e:
+        raise write_error_of(path, e) from e
     finally:
-        if tmp.exists():
-            tmp.unlink()
+        with contextlib.suppress(OSError):
+            tmp.unlink(missing_ok=True)
+
+
+def atomic_write(path: Path, data: bytes | str) -> Path:
+    """Write `data` to `path` through a temporary file, flushed to the disk, and a rename."""
+    path = Path(path)
+    with atomic_path(path) as tmp:
+        with open(tmp, "wb") as f:
+            f.write(data.encode() if isinstance(data, str) else data)
+            f.flush()
+            os.fsync(f.fileno())
+    return path
 
 
 def _json(obj: Any) -> str:
@@ -89,6 +107,59 @@ def channel_names(rec, labels: list[str]) -> list[str]:
     return names
 
 
+#: What a run writes into its folder (the layout above); nothing else is ever removed.
+RUN_FILES = ("config.toml", "status.json", "timeseries.csv", "timeseries.mat", "profile.csv", "summary.json",
+             "error.txt")
+
+
+def _is_temporary(p: Path) -> bool:
+    """A temporary file of :func:`atomic_path` left by a process that was killed."""
+    return p.is_file() and p.name.startswith(".") and (p.name.endswith(".tmp") or p.name.startswith(".tmp."))
+
+
+def _run_entry(p: Path) -> bool:
+    """Whether `p`, an entry of a folder, is something a run writes there."""
+    if p.is_symlink():
+        return False
+    if p.name == "plots" and p.is_dir():
+        return all(not x.is_symlink() and x.is_file() and (x.suffix == ".png" or _is_temporary(x))
+                   for x in p.iterdir())
+    return (p.name in RUN_FILES and p.is_file()) or _is_temporary(p)
+
+
+def _reusable(path: Path, overwrite: bool) -> None:
+    """Refuse an --out folder that would then hold more than one run, or anything else."""
+    if not path.exists():
+        return
+    if not path.is_dir():
+        raise ConfigError(f"{path} is a file, not a folder: choose another --out")
+    entries = sorted(path.iterdir())
+    if not entries:
+        return
+    foreign = [p.name for p in entries if not _run_entry(p)]
+    if foreign or not any((path / n).is_file() for n in ("status.json", "summary.json")):
+        shown = ", ".join(foreign[:5] or [p.name for p in entries[:5]]) + (", ..." if len(foreign) > 5 else "")
+        raise ConfigError(f"{path} is not a run folder (it holds {shown}): a run is written only into a new,"
+                          " an empty or a run folder; choose another --out")
+    if (path / "summary.json").exists() and not overwrite:
+        raise ConfigError(f"{path} already holds a finished run (summary.json);"
+                          " choose another --out or pass --overwrite")
+
+
+def _fresh_path(cfg) -> Path:
+    """``<run.out>/<run.name>-<timestamp>``, numbered if it exists."""
+    base = Path(cfg.run.out)
+    if not base.is_absolute():
+        base = ROOT / base
+    stamp = _dt.datetime.now().strftime("%Y%m%d-%H%M%S")
+    path = base / f"{cfg.run.name}-{stamp}"
+    n = 2
+    while path.exists():
+        path = base / f"{cfg.run.name}-{stamp}-{n}"
+        n += 1
+    return path
+
+
 class RunFolder:
     """The folder of one run."""
 
@@ -97,30 +168,33 @@ class RunFolder:
 
     @classmethod
     def create(cls, out_dir: str | Path | None, cfg, overwrite: bool = False) -> "RunFolder":
-        """`out_dir` as given, or ``<run.out>/<run.name>-<timestamp>``; an existing folder
-        that holds a finished run is kept unless `overwrite`."""
-        if out_dir is None:
-            base = Path(cfg.run.out)
-            if not base.is_absolute():
-                base = ROOT / base
-            stamp = _dt.datetime.now().strftime("%Y%m%d-%H%M%S")
-            path = base / f"{cfg.run.name}-{stamp}"
-            n = 2
-            while path.exists():
-                path = base / f"{cfg.run.name}-{stamp}-{n}"
-                n += 1
-        else:
-            path = Path(out_dir)
-            if (path / "summary.json").exists() and not overwrite:
-                raise ConfigError(f"{path} already holds a finished run (summary.json);"
-                                  " choose another --out or pass --overwrite")
-        path.mkdir(parents=True, exist_ok=True)
+        """`out_dir` as given, or ``<run.out>/<run.name>-<timestamp>``. An existing folder
+        is reused only if it is empty or holds a run and nothing else, one that holds a
+        finished run only with `overwrite`; the old run's files are removed first, so the
+        folder then holds one run. Raises :class:`ConfigError` (a folder refused) or
+        :class:`WriteError`."""
+        path = _fresh_path(cfg) if out_dir is None else Path(out_dir)
+        _reusable(path, overwrite)
         folder = cls(path)
-        for stale in ("error.txt",):
-            with contextlib.suppress(FileNotFoundError):
-                (path / stale).unlink()
+        try:
+            path.mkdir(parents=True, exist_ok=True)
+            folder._remove_run_files()
+        except OSError as e:
+            raise write_error_of(path, e) from e
         folder.write_status("running")
         return folder
+
+    def _remove_run_files(self) -> None:
+        """The files of a run written here before (only those: :func:`_run_entry`)."""
+        for p in sorted(self.path.iterdir()):
+            if not _run_entry(p):
+                continue
+            if p.is_dir():
+                for x in p.iterdir():
+                    x.unlink()
+                p.rmdir()
+            else:
+                p.unlink()
 
     def write_status(self, status: str, **extra) -> None:
         atomic_write(self.path / "status.json", _json({"status": status, **extra}))
@@ -128,24 +202,41 @@ class RunFolder:
     def write_config(self, resolved: dict) -> None:
         atomic_write(self.path / "config.toml", "# resolved configuration of this run\n" + to_toml(resolved))
 
-    def write_error(self, exc: BaseException, stage: str, t: float | None = None) -> None:
+    def write_error(self, exc: BaseException, stage: str, t: float | None = None) -> bool:
+        """error.txt and the failed status, as far as the disk lets: never raises for a
+        file it cannot write (the failure being recorded may be that one). Returns
+        whether both were written."""
         when = f" at t = {t:.6g} s" if t is not None else ""
         text = f"stage: {stage}{when}\n{type(exc).__name__}: {exc}\n"
-        if not isinstance(exc, (ConfigError, PortContractError)) and exc.__traceback__ is not None:
+        if not isinstance(exc, (ConfigError, PortContractError, WriteError)) and exc.__traceback__ is not None:
             text += "\n" + "".join(traceback.format_exception(exc))  # unexpected: say where
-        atomic_write(self.path / "error.txt", text)
-        self.write_status("failed", stage=stage, error=str(exc), failed_at_s=t)
+        written = True
+        for write in (lambda: atomic_write(self.path / "error.txt", text),
+                      lambda: self.write_status("failed", stage=stage, error=str(exc), failed_at_s=t)):
+            try:
+                write()
+            except OSError:
+                written = False
+        return written
 
-    def write_results(self, outcome, summary: dict, plots: bool = True) -> None:
+    def write_recording(self, outcome) -> None:
+        """What the co-simulation recorded (time series, profile): written before
+        anything is evaluated, so that no evaluation loses it."""
         rec = outcome.recording
-        labels = [cp.label for cp in outcome.plan.cars]
         if rec is not None and rec.n:
-            self.write_timeseries(rec, labels)
+            self.write_timeseries(rec, [cp.label for cp in outcome.plan.cars])
         self.write_profile(outcome.final_tunnel, outcome.start_tunnel)
+
+    def write_summary(self, outcome, summary: dict, plots: bool = True) -> None:
+        """summary.json, the plots, and the status "ok" unless the run failed."""
+        rec = outcome.recording
         atomic_write(self.path / "summary.json", _json(summary))
         if plots and rec is not None and rec.n > 1:
             from . import plots as plotting
-            (self.path / "plots").mkdir(exist_ok=True)
+            try:
+                (self.path / "plots").mkdir(exist_ok=True)
+            except OSError as e:
+                raise write_error_of(self.path / "plots", e) from e
             plotting.all_plots(outcome, self.path / "plots")
         if not outcome.error:
             self.write_status("ok")
@@ -153,11 +244,12 @@ class RunFolder:
     def write_timeseries(self, rec, labels: list[str]) -> None:
         names = channel_names(rec, labels)
         data = np.column_stack([rec.t[: rec.n], rec.tunnel[: rec.n]] + [v[: rec.n] for v in rec.vehicles])
-        buf = io.StringIO()
-        w = csv.writer(buf, lineterminator="\n")
-        w.writerow(["t"] + names)
-        np.savetxt(buf, data, delimiter=",", fmt="%.10g")
-        atomic_write(self.path / "timeseries.csv", buf.getvalue())
+        with atomic_path(self.path / "timeseries.csv") as tmp:
+            with open(tmp, "w", encoding="utf-8", newline="") as f:  # streamed: no copy of the text in memory
+                csv.writer(f, lineterminator="\n").writerow(["t"] + names)
+                np.savetxt(f, data, delimiter=",", fmt="%.10g")
+                f.flush()
+                os.fsync(f.fileno())
         from scipy.io import savemat
         mat = {"t": rec.t[: rec.n], "data": data[:, 1:], "names": np.array(names, dtype=object),
                "tunnel": {_mat_name(n): rec.tunnel[: rec.n, c] for c, n in enumerate(rec.tunnel_names)},

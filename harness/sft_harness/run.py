@@ -82,6 +82,8 @@ class Plan:
         every car placed. It runs again as it is (``sft run config.toml``)."""
         c = self.config.to_dict()
         c["run"]["duration"] = self.duration
+        if not c["run"]["tunnel_alone"]:  # configurations without it resolve as they always did
+            del c["run"]["tunnel_alone"]
         c["tunnel"]["fmu"] = str(self.tunnel_fmu) if self.tunnel_fmu else cfgmod.RIGID
         c["tunnel"]["parameters"] = dict(self.tunnel_parameters)
         for name, path in self.vehicle_fmus.items():
@@ -137,13 +139,31 @@ def _start_value(md, name: str) -> float:
 
 def plan(cfg: Config) -> Plan:
     """Check the configuration against the FMUs and place every car; raises
-    :class:`ConfigError` (bad configuration or parameter) or
-    :class:`ports.PortContractError` (a vehicle that does not meet the contract)."""
+    :class:`ConfigError` (bad configuration or parameter, a run whose trains never
+    reach the tunnel) or :class:`ports.PortContractError` (a vehicle that does not meet
+    the contract)."""
     notes: list[str] = []
-    # vehicles
+    vehicle_fmus, vehicle_mds, checks, vparams = _plan_vehicles(cfg)
+    tunnel_fmu, tunnel_md, tnames, tparams, length, n_contacts = _plan_tunnel(cfg, notes)
+    side = _irregularity_side(cfg, checks, notes)
+    r = cfg.run
+    h, t0 = r.step, r.start_time
+    every = cfgmod.record_every(h, r.record_rate)
+    cars = _place_cars(cfg, length, checks, vehicle_mds, vparams, n_contacts)
+    duration = _duration(cfg, cars, length)
+    n_steps = max(1, math.ceil(duration / h - 1e-9))
+    n_steps = math.ceil(n_steps / every) * every
+    _check_crossings(cars, length, t0, t0 + n_steps * h, notes, r.tunnel_alone)
+    return Plan(config=cfg, tunnel_fmu=tunnel_fmu, tunnel_md=tunnel_md, tunnel_names=tnames,
+                tunnel_parameters=tparams, length=length, vehicle_fmus=vehicle_fmus,
+                vehicle_mds=vehicle_mds, vehicle_checks=checks, cars=cars, irregularity_side=side,
+                t0=t0, h=h, n_steps=n_steps, record_every=every, n_contacts=n_contacts, notes=notes)
+
+
+def _plan_vehicles(cfg: Config):
+    """Each vehicle type a train uses: its FMU, modelDescription, port check, parameters."""
     vehicle_fmus, vehicle_mds, checks, vparams = {}, {}, {}, {}
-    used = {tr.vehicle for tr in cfg.trains}
-    for name in sorted(used):
+    for name in sorted({tr.vehicle for tr in cfg.trains}):
         vt = cfg.vehicles[name]
         path = cfgmod.fmu_path(vt.fmu, cfg.base_dirs.get(f"vehicles.{name}"))
         md = _read_md(path, f"[vehicles.{name}]")
@@ -153,26 +173,35 @@ def plan(cfg: Config) -> Plan:
         vehicle_fmus[name], vehicle_mds[name], checks[name] = path, md, chk
         vparams[name] = cfgmod.check_parameters(md, vt.parameters, f"[vehicles.{name}.parameters]",
                                                 _vehicle_reserved(chk.names))
-    # tunnel
+    return vehicle_fmus, vehicle_mds, checks, vparams
+
+
+def _plan_tunnel(cfg: Config, notes: list[str]):
+    """The tunnel FMU (or the rigid track): its path, modelDescription, names,
+    parameters, length and number of contacts."""
     t = cfg.tunnel
     if t.fmu == cfgmod.RIGID:
         if t.parameters:  # e.g. inherited from a tunnel preset (rigid = thesis + fmu = "rigid")
             notes.append(f"the rigid track takes no parameters (only [tunnel] length):"
                          f" [tunnel.parameters] {', '.join(sorted(t.parameters))} ignored")
-        tunnel_fmu, tunnel_md, tnames, tparams, length = None, None, {}, {}, t.length
-        n_contacts = ports.MAX_CONTACTS
-    else:
-        tunnel_fmu = cfgmod.fmu_path(t.fmu, cfg.base_dirs.get("tunnel"))
-        tunnel_md = _read_md(tunnel_fmu, "[tunnel]")
-        tchk = ports.check_tunnel(tunnel_md, str(tunnel_fmu))
-        if not tchk.ok:
-            raise ports.PortContractError(tchk)
-        tnames, n_contacts = tchk.names, tchk.n_contacts
-        tparams = cfgmod.check_parameters(tunnel_md, t.parameters, "[tunnel.parameters]",
-                                          _tunnel_reserved(n_contacts))
-        length = float(tparams.get(ports.TUNNEL_LENGTH, _start_value(tunnel_md, ports.TUNNEL_LENGTH)))
-    # irregularity side
+        return None, None, {}, {}, t.length, ports.MAX_CONTACTS
+    tunnel_fmu = cfgmod.fmu_path(t.fmu, cfg.base_dirs.get("tunnel"))
+    tunnel_md = _read_md(tunnel_fmu, "[tunnel]")
+    tchk = ports.check_tunnel(tunnel_md, str(tunnel_fmu))
+    if not tchk.ok:
+        raise ports.PortContractError(tchk)
+    tparams = cfgmod.check_parameters(tunnel_md, t.parameters, "[tunnel.parameters]",
+                                      _tunnel_reserved(tchk.n_contacts))
+    length = float(tparams.get(ports.TUNNEL_LENGTH, _start_value(tunnel_md, ports.TUNNEL_LENGTH)))
+    if not (math.isfinite(length) and length > 0):
+        raise ConfigError(f"[tunnel.parameters] {ports.TUNNEL_LENGTH}: must be a finite number > 0, got {length!r}")
+    return tunnel_fmu, tunnel_md, tchk.names, tparams, length, tchk.n_contacts
+
+
+def _irregularity_side(cfg: Config, checks: dict[str, ports.PortCheck], notes: list[str]) -> str:
+    """The one side that applies the rail irregularity ("vehicle" or "tunnel")."""
     irr = cfg.track
+    used = sorted({tr.vehicle for tr in cfg.trains})
     side = irr.applied_by
     all_can = all(checks[n].can_apply_irregularity for n in used)
     if side == "auto":
@@ -187,47 +216,85 @@ def plan(cfg: Config) -> Plan:
         notes.append(f"track irregularity ({irr.irregularity}, r0 = {irr.amplitude:g} m, gamma0 ="
                      f" {irr.wavelength:g} m) applied by the {side}"
                      + (" along the whole line, approaches included" if side == "vehicle" else " on [0, L] only"))
-    # time grid
-    r = cfg.run
-    h, t0 = r.step, r.start_time
-    every = cfgmod.record_every(h, r.record_rate)
-    # cars
+    return side
+
+
+def _train_parameters(cfg: Config, tr, checks, vehicle_mds, vparams) -> tuple[dict[str, Any], int]:
+    """A train's cars' FMU parameters (its vehicle type's, then its own) and wheels per car."""
+    extra = cfgmod.check_parameters(vehicle_mds[tr.vehicle], tr.parameters, f"[[trains]] {tr.name} parameters",
+                                    _vehicle_reserved(checks[tr.vehicle].names))
+    params = {**vparams[tr.vehicle], **extra}
+    n_w = int(params["n_wheels"]) if "n_wheels" in params else checks[tr.vehicle].n_contacts
+    return params, n_w
+
+
+def _place_cars(cfg: Config, length: float, checks, vehicle_mds, vparams, n_contacts: int) -> list[CarPlan]:
+    """Every car of every train: its start, its contacts and its comfort window. The
+    wheels are counted before a car is placed (a train of 10^8 cars is refused, not
+    built)."""
+    t0 = cfg.run.start_time
+    trains = [(tr, *_train_parameters(cfg, tr, checks, vehicle_mds, vparams)) for tr in cfg.trains]
+    wheels = sum(tr.cars * n_w for tr, _, n_w in trains)
+    if wheels > n_contacts:
+        raise ConfigError(f"[[trains]]: {wheels} wheels in all, but the tunnel has"
+                          f" {n_contacts} contacts (interface.md: 4 wheels x 8 cars)")
+    window = cfg.comfort.window
     cars, next_contact = [], 1
-    for tr in cfg.trains:
+    for tr, params, n_w in trains:
         v = tr.speed
         entry_shore = 0.0 if v > 0 else length
         x_lead = tr.x_start if tr.x_start is not None else entry_shore - v * (tr.entry_time - t0)
         t_entry = t0 + (entry_shore - x_lead) / v
-        n_w = checks[tr.vehicle].n_contacts
-        extra = cfgmod.check_parameters(vehicle_mds[tr.vehicle], tr.parameters,
-                                        f"[[trains]] {tr.name} parameters",
-                                        _vehicle_reserved(checks[tr.vehicle].names))
-        if "n_wheels" in {**vparams[tr.vehicle], **extra}:
-            n_w = int({**vparams[tr.vehicle], **extra}["n_wheels"])
+        if not (math.isfinite(x_lead) and math.isfinite(t_entry)):
+            raise ConfigError(f"[[trains]] {tr.name}: its leading wheel would start at x = {x_lead:g} m and"
+                              f" reach the tunnel at t = {t_entry:g} s; choose a finite x_start or entry_time")
         for i in range(tr.cars):
             offset = i * tr.car_length
-            x0 = x_lead - offset if v > 0 else x_lead + offset
             te = t_entry + offset / abs(v)
             ids = list(range(next_contact, next_contact + n_w))
             next_contact += n_w
+            crossing = (te, te + length / abs(v))
             cars.append(CarPlan(label=f"{tr.name}.car{i + 1}", train=tr.name, index=i + 1,
-                                vehicle=tr.vehicle, speed=v, x_start=x0, track=tr.track, contacts=ids,
-                                entry_time=te, window=(te, te + length / abs(v)),
-                                parameters={**vparams[tr.vehicle], **extra}))
-    if next_contact - 1 > n_contacts:
-        raise ConfigError(f"[[trains]]: {next_contact - 1} wheels in all, but the tunnel has"
-                          f" {n_contacts} contacts (interface.md: 4 wheels x 8 cars)")
-    if isinstance(r.duration, str):
-        t_end = max(cp.window[1] + tr_len(cfg, cp) / abs(cp.speed) for cp in cars) + r.tail
-        duration = t_end - t0
-    else:
-        duration = r.duration
-    n_steps = max(1, math.ceil(duration / h - 1e-9))
-    n_steps = math.ceil(n_steps / every) * every
-    return Plan(config=cfg, tunnel_fmu=tunnel_fmu, tunnel_md=tunnel_md, tunnel_names=tnames,
-                tunnel_parameters=tparams, length=length, vehicle_fmus=vehicle_fmus,
-                vehicle_mds=vehicle_mds, vehicle_checks=checks, cars=cars, irregularity_side=side,
-                t0=t0, h=h, n_steps=n_steps, record_every=every, n_contacts=n_contacts, notes=notes)
+                                vehicle=tr.vehicle, speed=v, x_start=x_lead - offset if v > 0 else x_lead + offset,
+                                track=tr.track, contacts=ids, entry_time=te,
+                                window=crossing if window == "crossing" else (float(window[0]), float(window[1])),
+                                parameters=params))
+    return cars
+
+
+def _duration(cfg: Config, cars: list[CarPlan], length: float) -> float:
+    """[run] duration, or for "auto" until the last car has left the tunnel, plus the tail."""
+    r = cfg.run
+    if not isinstance(r.duration, str):
+        return r.duration
+    t_end = max((cp.entry_time + length / abs(cp.speed)) + tr_len(cfg, cp) / abs(cp.speed) for cp in cars) + r.tail
+    duration = t_end - r.start_time
+    if not math.isfinite(duration):
+        raise ConfigError(f"[run] duration = \"auto\": the last car leaves the tunnel at t = {t_end:g} s,"
+                          " which no run reaches; place the trains nearer (x_start, entry_time)")
+    return duration
+
+
+def _check_crossings(cars: list[CarPlan], length: float, t0: float, t1: float, notes: list[str],
+                     tunnel_alone: bool = False) -> None:
+    """Refuse a run in which no car is ever on the tunnel (unless it is meant as the
+    tunnel alone); note each car whose comfort window is not inside the record (its
+    comfort is then not evaluated)."""
+    on = [cp for cp in cars if cp.entry_time < t1 and cp.entry_time + length / abs(cp.speed) > t0]
+    if not on:
+        first = min(cars, key=lambda cp: abs(cp.entry_time - t0))
+        what = (f"no train reaches the tunnel [0, {length:g}] m during the run (t = {t0:g} to {t1:g} s):"
+                f" {first.label} (x_start = {first.x_start:g} m, speed {first.speed:g} m/s) is on it from t ="
+                f" {first.entry_time:g} to {first.entry_time + length / abs(first.speed):g} s")
+        if not tunnel_alone:
+            raise ConfigError(f"[[trains]]: {what}; change x_start, entry_time, speed or [run] duration"
+                              " (or set [run] tunnel_alone = true for a run of the tunnel without traffic)")
+        notes.append(f"the tunnel alone ([run] tunnel_alone): {what}")
+    for cp in cars:
+        w0, w1 = cp.window
+        if w0 < t0 or w1 > t1:
+            notes.append(f"{cp.label}: comfort window ({w0:g}, {w1:g}) s is not inside the record ({t0:g}, {t1:g}) s:"
+                         " its comfort will not be evaluated")
 
 
 def tr_len(cfg: Config, cp: CarPlan) -> float:
@@ -367,13 +434,11 @@ def execute(p: Plan, progress=None, profile: bool = False, tunnel_factory=None) 
                                       and not v.name.startswith("contact[")]
             vehicles = []
             for cp in p.cars:
-                md, chk = p.vehicle_mds[cp.vehicle], p.vehicle_checks[cp.vehicle]
+                md = p.vehicle_mds[cp.vehicle]
                 vs = stack.enter_context(open_slave(p.vehicle_fmus[cp.vehicle], cp.label,
                                                     unzip_dir=unzipped[p.vehicle_fmus[cp.vehicle]], md=md))
-                theirs, labels = vehicle_recorded(md, chk)
+                theirs, labels = car_recorded(p, cp)
                 n = len(cp.contacts)
-                theirs = [x for x in theirs if not _wheel_beyond(x, n)]
-                labels = [x for x in labels if not _wheel_beyond(x, n)]
                 fp = FmuParticipant(vs, theirs, [ports.wheel_name(k, s) for k in range(1, n + 1)
                                                  for s in ports.routed_pairs(ports.TUNNEL)])
                 fp.labels = labels
@@ -413,39 +478,138 @@ def _wheel_beyond(name: str, n: int) -> bool:
     return bool(k) and k[0] > n
 
 
+def car_recorded(p: Plan, cp: CarPlan) -> tuple[list[str], list[str]]:
+    """(FMU names, labels) a car's outputs are recorded under: those of
+    :func:`vehicle_recorded` but the wheels it does not use."""
+    theirs, labels = vehicle_recorded(p.vehicle_mds[cp.vehicle], p.vehicle_checks[cp.vehicle])
+    n = len(cp.contacts)
+    return [x for x in theirs if not _wheel_beyond(x, n)], [x for x in labels if not _wheel_beyond(x, n)]
+
+
+# --------------------------------------------------------------------------------------
+# What a run needs: memory and disk, estimated before anything is allocated
+# --------------------------------------------------------------------------------------
+
+#: Bytes per recorded value in the files, at most: timeseries.csv "%.10g" (up to 17
+#: characters and a separator) and timeseries.mat (the data matrix and the per-channel
+#: structs, 8 bytes each before compression).
+DISK_BYTES_PER_VALUE = 18 + 16
+#: The recording lives in memory once in the master, and up to twice more while its
+#: files are written (the CSV's matrix, the MAT file's columns).
+MEMORY_COPIES = 3
+
+
+def estimate(p: Plan) -> dict[str, Any]:
+    """The recording's size, the memory a run needs for it and the disk its files need."""
+    used = [j for cp in p.cars for j in cp.contacts]
+    tunnel = (len(ports.routed_pairs(ports.TUNNEL)) * len(used) if p.rigid
+              else len(tunnel_recorded(p.tunnel_md, used)))
+    channels = 1 + tunnel + sum(len(car_recorded(p, cp)[0]) for cp in p.cars)   # t and every output
+    records = p.n_steps // p.record_every + 1
+    values = records * channels
+    return {"records": records, "channels": channels, "memory_bytes": MEMORY_COPIES * 8 * values,
+            "disk_bytes": DISK_BYTES_PER_VALUE * values}
+
+
+def available_memory() -> int | None:
+    """MemAvailable of /proc/meminfo in bytes (None where there is none)."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    return None
+
+
+def _gib(n: float) -> str:
+    return f"{n / 2**30:.3g} GiB"
+
+
+def check_resources(p: Plan, folder: Path) -> dict[str, Any]:
+    """Refuse a run whose recording does not fit the memory available or whose files do
+    not fit the free disk, with both figures; returns the estimate."""
+    e = estimate(p)
+    size = f"{e['records']} records x {e['channels']} channels"
+    memory = available_memory()
+    if memory is not None and e["memory_bytes"] > memory:
+        raise ConfigError(f"the run needs about {_gib(e['memory_bytes'])} of memory ({size} x 8 bytes, x"
+                          f" {MEMORY_COPIES} while its files are written) but {_gib(memory)} are available:"
+                          " shorten [run] duration, lower [run] record_rate or run fewer cars")
+    free = shutil.disk_usage(folder).free
+    if e["disk_bytes"] > free:
+        raise ConfigError(f"the run's files need up to {_gib(e['disk_bytes'])} on disk ({size} x"
+                          f" {DISK_BYTES_PER_VALUE} bytes) but {_gib(free)} are free in {folder}:"
+                          " shorten [run] duration, lower [run] record_rate or choose another --out")
+    return e
+
+
 def run(source: str | Path | Config, out_dir: str | Path | None = None, *, progress: bool | None = None,
         plots: bool = True, overwrite: bool = False):
     """Configuration (file, preset name or Config) -> results folder. Returns the
-    :class:`sft_harness.results.RunFolder`; a run that fails part-way still writes
-    everything it recorded and its error (and raises :class:`RunFailed`)."""
+    :class:`sft_harness.results.RunFolder`.
+
+    The recording is written before it is evaluated, so whatever fails afterwards the
+    time series is on disk. Every failure after the folder exists is recorded in it
+    (error.txt, status "failed") as far as the disk lets: a configuration refused
+    raises :class:`ConfigError` or :class:`ports.PortContractError`; a run that fails
+    part-way, an evaluation that fails, or a file that cannot be written raises
+    :class:`RunFailed`. A folder that cannot be created or reused raises
+    :class:`sft_harness.results.WriteError` or :class:`ConfigError`."""
     from . import evaluate, results
 
     cfg = source if isinstance(source, Config) else cfgmod.load_config(source)
     folder = results.RunFolder.create(out_dir, cfg, overwrite=overwrite)
     try:
         p = plan(cfg)
+        estimate = check_resources(p, folder.path)
     except Exception as e:
         folder.write_error(e, stage="configuration")
         raise
-    folder.write_config(p.resolved())
+    _write(folder, "configuration", folder.write_status, "running", estimate=estimate)
+    _write(folder, "configuration", folder.write_config, p.resolved())
     show = cfg.run.progress if progress is None else progress
     try:
         with results.progress_bar(p.n_steps, p.h, show, cfg.run.name) as bar:
             outcome = execute(p, progress=bar)
-        summary = evaluate.summarize(outcome)
-        folder.write_results(outcome, summary, plots=plots)
     except Exception as e:  # an unexpected failure still leaves its error in the folder
-        folder.write_error(e, stage="co-simulation or results")
+        folder.write_error(e, stage="co-simulation")
         raise
+    _write(folder, "writing the recording", folder.write_recording, outcome)
+    try:
+        summary = evaluate.summarize(outcome)
+    except Exception as e:
+        folder.write_error(e, stage="evaluation")
+        raise RunFailed(f"the evaluation of the recording failed ({type(e).__name__}: {e}); the recorded time"
+                        " series is kept", folder) from e
+    _write(folder, "writing the results", folder.write_summary, outcome, summary, plots)
     if outcome.error:
         folder.write_error(RuntimeError(outcome.error), stage="co-simulation", t=outcome.failed_at)
         raise RunFailed(outcome.error, folder)
     return folder
 
 
-class RunFailed(RuntimeError):
-    """The co-simulation failed part-way; `folder` holds what was recorded and the error."""
+def _write(folder, stage: str, write, *args, **kwargs) -> None:
+    """One of the folder's writers; a file that cannot be written fails the run with
+    the file and the reason (recorded in the folder if the disk lets)."""
+    from .results import WriteError
 
-    def __init__(self, message: str, folder):
+    try:
+        write(*args, **kwargs)
+    except WriteError as e:
+        recorded = folder.write_error(e, stage=stage)
+        raise RunFailed(str(e), folder, recorded=recorded) from e
+    except Exception as e:  # unexpected: recorded with its traceback, raised as it is
+        folder.write_error(e, stage=stage)
+        raise
+
+
+class RunFailed(RuntimeError):
+    """The run failed part-way; `folder` holds what was recorded and the error."""
+
+    def __init__(self, message: str, folder, recorded: bool = True):
         self.folder = folder
-        super().__init__(f"{message} (results so far and the error are in {folder.path})")
+        where = (f"results so far and the error are in {folder.path}" if recorded
+                 else f"results so far are in {folder.path}; its status could not be written either")
+        super().__init__(f"{message} ({where})")

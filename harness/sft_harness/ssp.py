@@ -373,16 +373,21 @@ def osp_files(system: System) -> dict[str, Path]:
 
 
 def _write_zip(out: Path, entries: dict[str, bytes]) -> Path:
-    """SystemStructure.ssd first, then the rest by name; a fixed timestamp."""
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.name + ".tmp")
-    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+    """SystemStructure.ssd first, then the rest by name; a fixed timestamp. Written
+    through a temporary file that is removed on any failure; a file that cannot be
+    written raises :class:`sft_harness.results.WriteError` naming `out`."""
+    from .results import atomic_path, write_error_of
+
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise write_error_of(out, e) from e
+    with atomic_path(out) as tmp, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
         for name in ["SystemStructure.ssd"] + sorted(n for n in entries if n != "SystemStructure.ssd"):
             info = zipfile.ZipInfo(name, date_time=_EPOCH)
             info.external_attr = 0o644 << 16
             info.compress_type = zipfile.ZIP_DEFLATED
             z.writestr(info, entries[name])
-    tmp.replace(out)
     return out
 
 
