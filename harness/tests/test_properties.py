@@ -84,3 +84,97 @@ def test_a_resolved_configuration_with_any_names_plans_again(tmp_path_factory, c
     for r in (first, second):   # the first plan's note on the rigid track's ignored parameters is not repeated
         r.pop("description"), r["resolved"].pop("notes")
     assert _plain(second) == _plain(first)
+
+
+# ---------------------------------------------------------------------------------------
+# Numbers: refused with a ConfigError naming the key, or accepted and valid
+# ---------------------------------------------------------------------------------------
+
+#: Every numeric key of a configuration (table, key), and FMU parameters of each type.
+NUMERIC_KEYS = [("run", "start_time"), ("run", "duration"), ("run", "tail"), ("run", "step"), ("run", "record_rate"),
+                ("tunnel", "length"), ("track", "amplitude"), ("track", "wavelength"),
+                ("trains", "cars"), ("trains", "car_length"), ("trains", "speed"), ("trains", "track"),
+                ("trains", "entry_time"), ("trains", "x_start"), ("comfort", "window0"), ("comfort", "window1"),
+                ("checks", "span"), ("checks", "n_mv_max"),
+                ("vehicles.car.parameters", "car.m_c"), ("vehicles.car.parameters", "n_wheels"),
+                ("vehicles.car.parameters", "vehicle_model")]
+numbers = st.one_of(st.floats(), st.integers(), st.integers(-2**70, 2**70), st.sampled_from([0, -1, 1, 2**31, 2**63]))
+
+
+def _set(raw: dict, table: str, key: str, value) -> None:
+    if table == "trains":
+        raw["trains"][0][key] = value
+    elif table == "comfort":
+        w = [25.0, 35.0]
+        w[int(key[-1])] = value
+        raw.setdefault("comfort", {})["window"] = w
+    elif table.startswith("vehicles."):
+        raw["vehicles"]["car"].setdefault("parameters", {})[key] = value
+    else:
+        raw.setdefault(table, {})[key] = value
+
+
+@seed(20261218)
+@settings(BUDGET, max_examples=150)
+@given(where=st.sampled_from(NUMERIC_KEYS), value=numbers, other=st.sampled_from(NUMERIC_KEYS), value2=numbers)
+def test_any_number_is_refused_naming_its_key_or_plans_a_finite_run(tmp_path_factory, car_fmu, where, value,
+                                                                     other, value2):
+    raw, _ = config.load_raw("rigid")
+    _set(raw, *where, value)
+    _set(raw, *other, value2)
+    try:
+        p = run.plan(config.from_dict(raw))
+        e = run.check_resources(p, tmp_path_factory.getbasetemp())
+    except ConfigError as err:
+        named = {where[1].rstrip("01").replace("window", "window"), other[1].rstrip("01")}
+        assert any(k in str(err) for k in named) or "tunnel" in str(err) or "record" in str(err) \
+            or "wheels" in str(err) or "memory" in str(err) or "disk" in str(err), str(err)
+        return
+    assert isinstance(p.n_steps, int) and 1 <= p.n_steps and math.isfinite(p.duration)
+    for cp in p.cars:
+        assert all(math.isfinite(x) for x in (cp.x_start, cp.entry_time, *cp.window)), cp
+    assert e["memory_bytes"] > 0 and e["disk_bytes"] > 0
+    text = config.to_toml(p.resolved())   # and the resolved configuration is valid TOML
+    assert tomllib.loads(text)["resolved"]["steps"] == p.n_steps
+
+
+# ---------------------------------------------------------------------------------------
+# Comfort windows anywhere: the recorded series is never lost
+# ---------------------------------------------------------------------------------------
+
+RECORD = 12.0   # s, the run's duration (0 to 12 s)
+
+
+@seed(20261218)
+@SMALL
+@given(entry=st.floats(-30.0, 30.0), window=st.one_of(st.none(), st.tuples(st.floats(-50, 50), st.floats(0.01, 60))))
+def test_a_comfort_window_anywhere_never_loses_the_series(tmp_path_factory, car_fmu, entry, window):
+    raw, _ = config.load_raw("rigid")
+    raw["run"].update(duration=RECORD, progress=False)
+    raw["trains"][0]["entry_time"] = entry
+    if window is not None:
+        raw.setdefault("comfort", {})["window"] = [window[0], window[0] + window[1]]
+    out = tmp_path_factory.mktemp("window") / "out"
+    try:
+        cfg = config.from_dict(raw)
+        run.run(cfg, out, plots=False)
+    except ConfigError as e:   # refused before anything ran: nothing to lose
+        assert "no train reaches the tunnel" in str(e)
+        assert not (out / "timeseries.csv").exists()
+        return
+    except run.RunFailed as e:  # an FMU refused a start value (e.g. an x_start of 1e-86 m): nothing recorded
+        assert "could not start" in str(e) and (out / "error.txt").exists()
+        assert json.loads((out / "status.json").read_text())["status"] == "failed"
+        return
+    data = np.loadtxt(out / "timeseries.csv", delimiter=",", skiprows=1)
+    assert data.shape[0] == round(RECORD * 200) + 1
+    s = json.loads((out / "summary.json").read_text())
+    car = s["cars"]["T1.car1"]["comfort"]
+    w0, w1 = (entry, entry + 10.0) if window is None else (window[0], window[0] + window[1])
+    half = 0.5 / 200.0   # half a record interval: the windows' tolerance
+    inside = w0 >= -half and w1 <= RECORD + half and w1 - w0 >= 5.0
+    assert ("skipped" not in car) == inside
+    if not inside:
+        assert s["passed"] is False and s["not_evaluated"][0]["reason"] == car["skipped"]
+    else:
+        assert car["window_s"] == [pytest.approx(w0), pytest.approx(w1)]
