@@ -201,7 +201,7 @@ def test_the_estimate_refuses_what_the_disk_cannot_take(tmp_path, monkeypatch):
 
 
 def test_the_estimate_refuses_what_the_memory_cannot_hold(tmp_path, monkeypatch, capsys):
-    monkeypatch.setattr(run, "available_memory", lambda: 8 * 2**30)
+    monkeypatch.setattr(run, "available_memory", lambda: 8 * 2**30, raising=False)
     cfg = _toml(tmp_path, 'preset = "rigid"\n[run]\nduration = 1e6\n')
     start = time.perf_counter()
     assert cli.main(["run", str(cfg), "--out", str(tmp_path / "out"), "--quiet"]) == 2
