@@ -49,7 +49,7 @@ def test_x_start_is_the_position_at_the_start_time():
 
 
 def test_one_get_and_one_set_per_fmu_per_step():
-    cfg = _short_train(_rigid(duration=1.0), cars=3)
+    cfg = _short_train(_rigid(duration=1.0, tunnel_alone=True), cars=3)   # the mechanics only: no car on the tunnel
     p = run.plan(cfg)
     out = run.execute(p, profile=True)
     c = out.timing.counts
@@ -79,7 +79,7 @@ def test_routing_shares_memory_where_it_is_the_identity():
     outputs the tunnel's inputs, so the master copies nothing; a train needs one copy."""
     from sft_harness.master import Master
     for cars, shared in ((1, (True, True)), (3, (True, False))):
-        cfg = _short_train(_rigid(duration=0.01), cars=cars)
+        cfg = _short_train(_rigid(duration=0.01, tunnel_alone=True), cars=cars)
         p = run.plan(cfg)
         m = {}
 
