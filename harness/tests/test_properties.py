@@ -25,7 +25,7 @@ import pytest
 from hypothesis import HealthCheck, given, seed, settings
 from hypothesis import strategies as st
 
-from sft_harness import config, run
+from sft_harness import config, run, study
 from sft_harness.config import ConfigError
 
 #: Bounded and reproducible: the same examples on every machine and every run.
@@ -75,6 +75,7 @@ def test_a_resolved_configuration_with_any_names_plans_again(tmp_path_factory, c
     raw["trains"][0].update(name=train, vehicle=vehicle)
     raw["run"]["name"] = run_name
     p = run.plan(config.from_dict(raw))
+    assert len(study.fingerprint(p.resolved())) == 16   # a study reads the resolved configuration back too
     path = tmp_path_factory.mktemp("names") / "config.toml"
     path.write_text(config.to_toml(p.resolved()), encoding="utf-8")
     again = run.plan(config.load_config(path))
