@@ -165,6 +165,16 @@ class Check(Record):
 
 
 @dataclass
+class NotEvaluated(Record):
+    """A check that could not be evaluated on this run, and why (it has not passed)."""
+
+    name: str
+    status: str                          # "not evaluated"
+    reason: str
+    where: str
+
+
+@dataclass
 class RunSummary(Record):
     """summary.json: the machine-readable summary of one run."""
 
@@ -174,6 +184,8 @@ class RunSummary(Record):
     checks: list[Check]
     #: cross-checks of the run against independent calculations, by name
     independent_checks: dict[str, dict[str, Any]]
+    #: checks that could not be evaluated (present only when there are some)
+    not_evaluated: list[NotEvaluated] = opt()
     passed: bool = opt()
     format_version: str = opt()
 
