@@ -22,7 +22,7 @@ from .. import result_types as rt
 from .. import study_summary
 from ..cases import CaseData, lc_name
 from ..comfort import en12299_class, sperling_class
-from ..study import THESIS_SPERLING_FACTOR, _f
+from ..study_summary import THESIS_SPERLING_FACTOR, _f
 from ..thesis_claims import CLAIMS
 
 #: Table 7.3 (illness rating), matched to the load cases by its row descriptions. Its rows
