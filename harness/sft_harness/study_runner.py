@@ -36,11 +36,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from . import ROOT
+from . import ROOT, results
 from .study_case import clean_nans, fingerprint, init_worker, run_case, same_configuration, \
     write_case_json, write_crash
 from .result_types import study_text
-from .results import atomic_write
 from .study_definition import Case, Study, StudyError, load_study
 from .study_summary import FIGURES_VERSION, _read_json, case_figures, finished_ok, summary_markdown
 
@@ -92,7 +91,7 @@ def _write_study_json(out: Path, study: Study, records: dict, state: str, starte
         cases.append({**c.to_dict(), "folder": str(Path("cases") / c.label),
                       **{k: v for k, v in r.items() if k not in ("label", "folder", "pid")}})
     # the one writer of study.json (result_types adds its format version)
-    atomic_write(out / "study.json", study_text(clean_nans({
+    results.atomic_write(out / "study.json", study_text(clean_nans({
         "name": study.name, "description": study.description,
         "definition": str(study.path) if study.path else None, "state": state,
         **({"error": error} if error else {}), "started": started,
