@@ -12,11 +12,12 @@ import json
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 
 from . import study as studymod
+from .config import Config, ConfigError, Train, TunnelSettings, VehicleType, load_config
 from .result_types import KeyFigures, RunSummary, StudyIndex, key_figures, read_study, read_summary
 from .thesis_claims import CLAIMS
 
@@ -54,7 +55,11 @@ class CaseData:
     folder: Path
     figures: KeyFigures
     row: dict[str, Any]           # the study's flat summary row (sft_harness.study.summary_rows)
-    config: dict[str, Any] = field(default_factory=dict)
+    #: the resolved configuration the case ran with (its config.toml; where the folder has
+    #: none yet, the defaults without vehicles or trains: nothing the case did not set)
+    config: Config = field(default_factory=Config)
+    #: the tunnel length the run used (config.toml's [resolved] length_m), None where not recorded
+    length_m: float | None = None
     summary: RunSummary | None = None
     lc: int | None = None
     rigid: bool = False
@@ -65,12 +70,37 @@ class CaseData:
     def ok(self) -> bool:
         return self.status == "ok"
 
+    def tunnel_param(self, name: str, default: Any = None) -> Any:
+        """A tunnel FMU parameter as the case set it (``waves.period``), else `default`
+        (the FMU's own default, which the configuration leaves out)."""
+        return self.config.tunnel.parameters.get(name, default)
+
+    def vehicle(self, name: str | None = None) -> VehicleType | None:
+        """A vehicle type of the case's configuration by name, the first one without a name."""
+        vehicles = self.config.vehicles
+        return vehicles.get(name) if name is not None else next(iter(vehicles.values()), None)
+
+    def vehicle_param(self, name: str, default: Any = None, vehicle: str | None = None) -> Any:
+        """A vehicle FMU parameter as the case set it (the first vehicle type's unless
+        `vehicle` names one), else `default`."""
+        v = self.vehicle(vehicle)
+        return v.parameters.get(name, default) if v is not None else default
+
+    def train(self, i: int = 0) -> Train:
+        """The case's i-th train ([[trains]]), the default train where it has none."""
+        trains = self.config.trains
+        return trains[i] if i < len(trains) else Train()
+
+    def six_dof_car(self) -> bool:
+        """The first vehicle type is the 6-DOF car with Table 5.10's parameters (no
+        vehicle_model other than car_6dof, no car mass of its own); True where none is set."""
+        return self.vehicle_param("vehicle_model", "car_6dof") == "car_6dof" and self.vehicle_param("car.m_c") is None
+
     @property
     def waves(self) -> tuple[float, float] | None:
-        p = (self.config.get("tunnel") or {}).get("parameters") or {}
-        if int(p.get("waves.type", 0) or 0) == 0 or float(p.get("waves.height", 0.0) or 0.0) <= 0:
+        if int(self.tunnel_param("waves.type", 0) or 0) == 0 or float(self.tunnel_param("waves.height", 0.0) or 0.0) <= 0:
             return None
-        return float(p["waves.height"]), float(p.get("waves.period", 8.0))
+        return float(self.tunnel_param("waves.height")), float(self.tunnel_param("waves.period", 8.0))
 
     @property
     def window(self) -> tuple[float, float] | None:
@@ -102,20 +132,33 @@ class CaseData:
         return self._series
 
 
-def _toml(path: Path) -> dict[str, Any]:
+def read_case_config(path: Path) -> tuple[Config | None, float | None]:
+    """A case's resolved configuration (config.toml, read as every configuration is:
+    :func:`sft_harness.config.load_config`) and the tunnel length its run used; None where
+    the file is missing or damaged (the case did not get that far)."""
     try:
-        return tomllib.loads(path.read_text())
-    except (OSError, tomllib.TOMLDecodeError):
-        return {}
+        cfg = load_config(path)
+    except ConfigError:
+        return None, None
+    return cfg, _resolved_length(path)
 
 
-def identify_lc(cfg: Mapping[str, Any]) -> int | None:
-    """The Table 6.1 load case whose environment a resolved configuration has (0: still
-    water), or None (another sea state or the rigid track)."""
-    t = cfg.get("tunnel") or {}
-    if not t or t.get("fmu") == "rigid":
+def _resolved_length(path: Path) -> float | None:
+    """length_m of config.toml's [resolved] notes (the run's own record, which the typed
+    configuration does not hold), None where absent."""
+    try:
+        v = tomllib.loads(path.read_text())["resolved"]["length_m"]
+    except (OSError, tomllib.TOMLDecodeError, KeyError, TypeError):
         return None
-    p = t.get("parameters") or {}
+    return float(v) if isinstance(v, (int, float)) else None
+
+
+def identify_lc(tunnel: TunnelSettings | None) -> int | None:
+    """The Table 6.1 load case whose environment a resolved configuration's tunnel has
+    (0: still water), or None (another sea state, the rigid track, no configuration)."""
+    if tunnel is None or tunnel.fmu == "rigid":
+        return None
+    p = tunnel.parameters
     if int(p.get("waves.type", 0) or 0) not in (0, 1):
         return None
     h = float(p.get("waves.height", 0.0) or 0.0) if int(p.get("waves.type", 0) or 0) == 1 else 0.0
@@ -176,12 +219,12 @@ def load_cases(folder: Path) -> tuple[StudyIndex, list[CaseData], studymod.Study
     for c in index.cases:
         cf = folder / (c.folder or f"cases/{c.label}")
         rec = records[c.label]
-        cfg = _toml(cf / "config.toml")
+        cfg, length = read_case_config(cf / "config.toml")
         cd = CaseData(label=c.label, group=c.group or "", values=c.values or {}, status=rec["status"] or "pending",
-                      error=rec["error"], folder=cf, figures=figures[c.label], row=rows[c.label], config=cfg,
-                      summary=_summary(cf / "summary.json"))
-        cd.lc = identify_lc(cfg)
-        cd.rigid = (cfg.get("tunnel") or {}).get("fmu") == "rigid"
+                      error=rec["error"], folder=cf, figures=figures[c.label], row=rows[c.label],
+                      config=cfg or Config(vehicles={}, trains=[]), length_m=length, summary=_summary(cf / "summary.json"))
+        cd.lc = identify_lc(cfg.tunnel if cfg is not None else None)
+        cd.rigid = cd.config.tunnel.fmu == "rigid"
         car = cd.figures.first_car()
         cd.speed = abs(float(car.speed_m_s)) if car and car.speed_m_s is not None else (
             abs(float(c.values["speed"])) if "speed" in (c.values or {}) else None)

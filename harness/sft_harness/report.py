@@ -257,13 +257,9 @@ PARAMETER = {"load_cases": "sea state (load case)", "inclination": "cable inclin
 def _comfort_spread(cases: list[CaseData], speed: float = 100.0) -> tuple[float, float] | None:
     """The smallest and largest ride-quality index of a study's cases at one speed."""
     from .sections import common
-    def six_dof(c) -> bool:  # comfort needs the car's own dynamics; variants of the input data are left out
-        veh = next(iter((c.config.get("vehicles") or {}).values()), {})
-        return (veh.get("parameters") or {}).get("vehicle_model", "car_6dof") == "car_6dof" \
-            and "car.m_c" not in (veh.get("parameters") or {})
-
+    # comfort needs the car's own dynamics; variants of the input data are left out
     vals = [common.value(c, "car.W_quality_az_centre") for c in cases
-            if c.ok and c.speed == speed and c.group != "variant" and six_dof(c)]
+            if c.ok and c.speed == speed and c.group != "variant" and c.six_dof_car()]
     vals = [v for v in vals if v is not None]
     return (min(vals), max(vals)) if vals else None
 

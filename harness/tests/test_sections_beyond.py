@@ -95,8 +95,8 @@ def test_seeds_change_the_sea_not_the_vertical_ride(seeds):
     out, cases, sec = seeds
     _check_section(sec, 3, 3)
     s1, s2, reg = (_case(cases, lab) for lab in ("hs4.5-tp12-s1-v100", "hs4.5-tp12-s2-v100", "regular-lc8-v100"))
-    assert s1.config["tunnel"]["parameters"]["waves.type"] == 3           # jonswap
-    assert reg.config["tunnel"]["parameters"]["waves.type"] == 1          # regular
+    assert s1.tunnel_param("waves.type") == 3          # jonswap
+    assert reg.tunnel_param("waves.type") == 1         # regular
     # the same static start (mean current, permanent loads) ...
     assert cm.value(s1, "midspan.w_y.start") == pytest.approx(cm.value(s2, "midspan.w_y.start"), rel=1e-9)
     # ... but another sea: the midspan sway histories differ by much more than round-off

@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any, Iterable
+from typing import Iterable
 
 import numpy as np
 
@@ -99,11 +99,6 @@ def spread(vals: Iterable[float | None]) -> dict[str, float] | None:
 # --------------------------------------------------------------------------------------
 
 
-def params(c) -> dict[str, Any]:
-    """The tunnel's parameters as the case set them (``waves.period``, ``tunnel.n_modes_y`` ...)."""
-    return ((c.config.get("tunnel") or {}).get("parameters")) or {}
-
-
 def wet_mass(c) -> float:
     """The tube's mass per length with the added mass of the water (kg/m; 0 where not calculated)."""
     return (calc(c, "section.mass_per_length") or 0.0) + (calc(c, "section.added_mass") or 0.0)
@@ -111,14 +106,14 @@ def wet_mass(c) -> float:
 
 def sea_state(c) -> tuple[int, float, float]:
     """(waves.type, height, period) of a case: type 1 is a regular wave, 2 and above an irregular sea."""
-    p = params(c)
-    return int(p.get("waves.type", 0) or 0), float(p.get("waves.height", 0.0) or 0.0), float(p.get("waves.period", 8.0))
+    return (int(c.tunnel_param("waves.type", 0) or 0), float(c.tunnel_param("waves.height", 0.0) or 0.0),
+            float(c.tunnel_param("waves.period", 8.0)))
 
 
 def steady_from(ctx: Context, c) -> float:
     """Start of the steady state: the study's steady_state_from, or 5 s after the wave
     ramp where the record is shorter (the reduced versions)."""
-    ramp = float(params(c).get("waves.ramp_duration", 20.0))
+    ramp = float(c.tunnel_param("waves.ramp_duration", 20.0))
     return min(float(ctx.t_from or 25.0), ramp + 5.0)
 
 

@@ -474,8 +474,7 @@ def n_cars(c) -> int:
 
 def tunnel_length(c) -> float:
     """The tunnel length the run used (m): the resolved one, else the configured one."""
-    return float((c.config.get("resolved") or {}).get("length_m") or c.config.get("tunnel", {}).get("length")
-                 or 1000.0)
+    return float(c.length_m or c.config.tunnel.length or 1000.0)
 
 
 def first_car_calculated(c, name: str) -> float | None:

@@ -177,17 +177,13 @@ def plateau(xs: Sequence[float], ys: Sequence[float], frac: float = 0.98) -> tup
 speed, length = cm.car_speed, cm.tunnel_length
 
 
-def _tparams(c) -> dict[str, Any]:
-    return ((c.config.get("tunnel") or {}).get("parameters")) or {}
-
-
 def calc(c, name: str) -> float | None:
     """A tunnel calculated parameter of a case (summary.json)."""
     return cm.tunnel_calculated(c, name)
 
 
 def support(c) -> str:
-    v = str(_tparams(c).get("tunnel.support_model", 0))
+    v = str(c.tunnel_param("tunnel.support_model", 0))
     return "BOEF" if v in ("1", "smeared") else "BOES"
 
 
@@ -195,15 +191,15 @@ def spacing(c) -> float:
     """The station spacing (cables.spacing; the thesis' 'cable spacing' is twice it: a set
     of each kind every 2 h)."""
     v = calc(c, "cables.station_spacing")
-    return float(v if v is not None else _tparams(c).get("cables.spacing", DEFAULTS["spacing"]))
+    return float(v if v is not None else c.tunnel_param("cables.spacing", DEFAULTS["spacing"]))
 
 
 def n_modes(c) -> int:
-    return int(_tparams(c).get("tunnel.n_modes_z", DEFAULTS["n_modes_z"]))
+    return int(c.tunnel_param("tunnel.n_modes_z", DEFAULTS["n_modes_z"]))
 
 
 def damping(c) -> float:
-    return float(_tparams(c).get("tunnel.damping_ratio", DEFAULTS["damping_ratio"]))
+    return float(c.tunnel_param("tunnel.damping_ratio", DEFAULTS["damping_ratio"]))
 
 
 def family(c) -> tuple[str, float, float, int, float]:

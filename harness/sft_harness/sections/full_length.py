@@ -19,7 +19,7 @@ from . import common as cm
 from .. import study as studymod
 from ..thesis_claims import CLAIMS
 from .beyond import (F, TABLE_6_4_SINGLE, THESIS_HEAVE_OSC, THESIS_SWAY_OSC, calc, car_labels, midspan_amplitudes,
-                     min_tension, params, steady_from, tunnel_length, wet_mass, with_values, worst_car)
+                     min_tension, steady_from, tunnel_length, wet_mass, with_values, worst_car)
 
 #: Table 5.5: first wet sway and heave frequencies of the 1 km tunnel (Hz)
 TABLE_5_5_F1 = {"sway": CLAIMS.value("model.table_5_5_sway_wet")[0],
@@ -64,9 +64,8 @@ def full_length_rows(ctx: Context) -> list[Row]:
     walls = _wall_times(ctx.folder)
     out = []
     for c in ctx.ok:
-        p = params(c)
         L = tunnel_length(c)
-        d: Row = {"case": c, "L": L, "modes": int(p.get("tunnel.n_modes_y", 10)),
+        d: Row = {"case": c, "L": L, "modes": int(c.tunnel_param("tunnel.n_modes_y", 10)),
                   "cars": len(car_labels(c)), "wall": walls.get(c.label),
                   "sim_wall": cm._num(c.figures.sim_wall_s),
                   "duration": cm._num(c.figures.duration_s),
@@ -84,7 +83,7 @@ def full_length_rows(ctx: Context) -> list[Row]:
                     "msdv_iso", "wf_rms_lateral", "wf_rms_vertical", "W_quality_az_centre_thesis"):
             d[key] = worst_car(c, key)
         d["tension_min"] = min_tension(c)
-        d["T"] = float(p.get("waves.period", 12.0))
+        d["T"] = float(c.tunnel_param("waves.period", 12.0))
         out.append(d)
     out.sort(key=lambda d: (d["variant"], d["cars"], d["L"]))
     return out
@@ -108,7 +107,7 @@ def _deep_wavelength(f: float | None) -> float | None:
 def _decay_at_axis(c, f: float | None) -> float | None:
     """exp(-k d) of a deep-water wave of frequency f at the tunnel's axis depth d."""
     lam = _deep_wavelength(f)
-    d = float(params(c).get("tunnel.axis_depth", 30.0))
+    d = float(c.tunnel_param("tunnel.axis_depth", 30.0))
     return None if not lam else math.exp(-2 * math.pi / lam * d)
 
 

@@ -52,7 +52,7 @@ def build(ctx: Context) -> Section:
         series="load_case", names=names, xlabel="inclination α from the vertical [deg]", ylabel="midspan sway [m]",
         title="Steady-state midspan sway against the cable inclination (thesis Fig. 6.8)"),
         f"Steady-state (t ≥ {ctx.t_from:g} s) midspan sway: solid the largest, dashed half the range.")
-    spacing = float(((cases[0].config.get("tunnel") or {}).get("parameters") or {}).get("cables.spacing", 50.0)) \
+    spacing = float(cases[0].tunnel_param("cables.spacing", 50.0)) \
         if cases else 50.0
     group_spacing = 2 * spacing  # the groups alternate vertical / inclined
     rows = []

@@ -107,12 +107,10 @@ def build(ctx: Context) -> Section:
 def _wheelbase(c) -> float | None:
     """The car's bogie wheelbase (m): its parameter in the case's configuration, else the
     FMU's default."""
-    veh = (c.config.get("vehicles") or {})
-    for v in veh.values():
-        p = (v.get("parameters") or {})
-        if "car.L_b" in p:
-            return float(p["car.L_b"])
-        fmu = v.get("fmu")
+    for v in c.config.vehicles.values():
+        if "car.L_b" in v.parameters:
+            return float(v.parameters["car.L_b"])
+        fmu = v.fmu
         try:
             from fmpy import read_model_description
             from ..config import fmu_path

@@ -243,7 +243,7 @@ def fig_carbody_spectra(cases: list[CaseData], path: Path, panel_axis: str | Non
                 ax.set_ylim(top * 1e-5, top * 3)
             sp = members[0].speed
             if sp:
-                gamma = float((members[0].config.get("track") or {}).get("wavelength", 100.0))
+                gamma = float(members[0].config.track.wavelength)
                 ax.axvline(sp / gamma, color="k", lw=0.7, ls=":")
                 ax.text(sp / gamma, 0.97, f" V/γ0 = {sp / gamma:g} Hz", fontsize=7, va="top",
                         transform=ax.get_xaxis_transform())
@@ -787,12 +787,12 @@ def _comfort_at_speed(v: float, cs: list[CaseData], rigid: dict[float, CaseData]
     r = rigid.get(v)
     if r is not None and r.row.get("W_quality_az_centre") is not None:
         d = max(abs(x - r.row["W_quality_az_centre"]) for x in wq)
-        irr = r.config.get("track") or {}
+        irr = r.config.track
         s += (f" The rigid track gives W = {r.row['W_quality_az_centre']:.3f} (vertical comfort"
               f" {r.row['W_comfort_vertical_az_centre']:.3f}): the tunnel and the sea state change the vertical"
               f" indices by at most {d:.3f}. The vertical ride is the rail irregularity's"
-              f" ({float(irr.get('amplitude', 0)) * 1e3:g} mm over {float(irr.get('wavelength', 100)):g} m, felt at"
-              f" V/γ0 = {v / float(irr.get('wavelength', 100)):g} Hz; Table 5.10's 34 t carbody bounces at 1.31 Hz). The sea"
+              f" ({float(irr.amplitude) * 1e3:g} mm over {float(irr.wavelength):g} m, felt at"
+              f" V/γ0 = {v / float(irr.wavelength):g} Hz; Table 5.10's 34 t carbody bounces at 1.31 Hz). The sea"
               f" state shows laterally: the lateral index rises from {min(wl):.2f} (still water) to {max(wl):.2f}.")
     if failing:
         why = {}

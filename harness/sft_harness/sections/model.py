@@ -29,9 +29,8 @@ TABLE_5_11 = CLAIMS.value("model.table_5_11")
 def reference_case(cases):
     """A finished tunnel run with the thesis' structure (1 km, 45° cables, default section)."""
     for c in cases:
-        p = ((c.config.get("tunnel") or {}).get("parameters") or {})
         if c.ok and common._calculated(c, tunnel=True).values and not any(
-                k in p for k in ("tunnel.length", "cables.inclination_deg", "cables.spacing", "tunnel.support_model")):
+                k in c.config.tunnel.parameters for k in ("tunnel.length", "cables.inclination_deg", "cables.spacing", "tunnel.support_model")):
             return c
     return None
 
@@ -39,10 +38,7 @@ def reference_case(cases):
 def car_case(cases):
     """A finished run whose first car is the 6-DOF car with Table 5.10's parameters."""
     for c in cases:
-        veh = next(iter((c.config.get("vehicles") or {}).values()), {})
-        p = veh.get("parameters") or {}
-        if c.ok and p.get("vehicle_model", "car_6dof") == "car_6dof" and "car.m_c" not in p \
-                and common.value(c, "car.natural_frequency[1]") is not None:
+        if c.ok and c.six_dof_car() and common.value(c, "car.natural_frequency[1]") is not None:
             return c
     return None
 

@@ -17,7 +17,7 @@ import numpy as np
 
 from .base import Context, Section
 from . import common as cm
-from .beyond import (THESIS_SWAY_OSC, calc, car_speed, midspan_amplitudes, min_tension, params, sea_state,
+from .beyond import (THESIS_SWAY_OSC, calc, car_speed, midspan_amplitudes, min_tension, sea_state,
                      steady_from, tunnel_length, wet_mass, with_values)
 
 #: Smallest response relative to the beam sea at which the closed form is compared (below
@@ -44,7 +44,7 @@ def oblique_closed_forms(c, beta_deg: float) -> dict[str, float] | None:
     m = wet_mass(c)
     lam = calc(c, "morison.wavelength")
     kfy, kfz = calc(c, "foundation.kf_y"), calc(c, "foundation.kf_z")
-    T = float(params(c).get("waves.period", 8.0))
+    T = float(c.tunnel_param("waves.period", 8.0))
     if not (EI and m and lam and kfy and kfz):
         return None
     L = tunnel_length(c)
@@ -100,7 +100,7 @@ def _quiet_from(ctx: Context, c) -> float:
     of a few mm would mask the small responses of the oblique seas.)"""
     ends = [w[1] for w in (v.window_s for v in (c.figures.cars or {}).values()) if w]
     t_end = cm._num(c.figures.duration_s)
-    period = float(params(c).get("waves.period", 8.0))
+    period = float(c.tunnel_param("waves.period", 8.0))
     if ends and t_end is not None and max(ends) + 5.0 + period <= t_end:
         return max(max(ends) + 5.0, steady_from(ctx, c))
     return steady_from(ctx, c)
@@ -120,7 +120,7 @@ def oblique_rows(ctx: Context) -> Rows:
         if ty != 1:
             continue
         t0 = _quiet_from(ctx, c)
-        d: dict[str, Any] = {"direction": float(params(c).get("waves.direction_deg", 90.0)), "H": h, "T": t,
+        d: dict[str, Any] = {"direction": float(c.tunnel_param("waves.direction_deg", 90.0)), "H": h, "T": t,
                              "t0": t0}
         d.update(midspan_amplitudes(c, t0))
         for key in ("W_quality_az_centre", "W_comfort_lateral_ay_centre", "n_mv", "msdv_iso", "wf_rms_lateral"):

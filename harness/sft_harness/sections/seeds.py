@@ -20,7 +20,7 @@ import numpy as np
 from .base import Context, Section
 from . import common as cm
 from .beyond import (F, TABLE_6_4_SINGLE, THESIS_HEAVE_OSC, THESIS_SWAY_OSC, car_speed, channel_from, half_range,
-                     min_tension, params, sea_state, spread, steady_from, with_values)
+                     min_tension, sea_state, spread, steady_from, with_values)
 
 #: A storm's duration for the extreme-value estimate (s): the usual 3-hour sea state
 STORM_S = 3 * 3600.0
@@ -138,7 +138,7 @@ def sea_groups(ctx: Context) -> list[SeaGroup]:
     out: list[SeaGroup] = []
     for h, t, v in keys:
         members = [c for c in irregular if _sea_key(c) == (h, t, v)]
-        members.sort(key=lambda c: int(params(c).get("waves.seed", 0)))
+        members.sort(key=lambda c: int(c.tunnel_param("waves.seed", 0)))
         reg = next((c for c in regular if _sea_key(c) == (h, t, v)), None)
         out.append(SeaGroup(h, t, v or 0.0, members, [seed_metrics(ctx, c) for c in members], reg,
                             seed_metrics(ctx, reg) if reg is not None else None))
@@ -387,7 +387,7 @@ def _history_figures(sec: Section, ctx: Context, tunnel_groups: Sequence[SeaGrou
     few = []
     for g in tunnel_groups:
         for c in g.seeds[:3]:
-            few.append(with_values(c, sea=g.name, seed=int(params(c).get("waves.seed", 0))))
+            few.append(with_values(c, sea=g.name, seed=int(c.tunnel_param("waves.seed", 0))))
         if g.regular is not None:
             few.append(with_values(g.regular, sea=g.name, seed="regular"))
     names = {"regular": "regular wave (H = H_s, T = T_p)"}

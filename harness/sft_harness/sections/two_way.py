@@ -95,9 +95,9 @@ def two_way_cases(ctx: Context) -> list[TwoWayCase]:
         if not m:
             continue
         tw = TwoWayCase(c, m["env"], int(m["cars"]), float(m["speed"]), m["timing"])
-        trs = list(c.config.get("trains") or [])
+        trs = c.config.trains
         if len(trs) > 1:
-            tw.delta = float(trs[1].get("entry_time", 0.0)) - float(trs[0].get("entry_time", 0.0))
+            tw.delta = float(trs[1].entry_time) - float(trs[0].entry_time)
         _measure(tw, ref)
         out.append(tw)
     return out
@@ -181,7 +181,7 @@ def _torsion_note(cases: list[TwoWayCase], sups: dict[str, dict[str, float]]) ->
     lab, s = max(sups.items(), key=lambda kv: kv[1]["twist_err_of_alone"])
     tw = next((x for x in cases if x.case.label == lab), None)
     f_t = calc(tw.case, "torsion.frequency[1]") if tw else None
-    gamma = float(((tw.case.config.get("track") or {}).get("wavelength")) or 100.0) if tw else 100.0
+    gamma = float(tw.case.config.track.wavelength or 100.0) if tw else 100.0
     if tw is None or f_t is None:
         return ""
     return (f" The largest residual ({100 * s['twist_err_of_alone']:.1f} % of the lone twist, {lab}) is where the"

@@ -39,16 +39,12 @@ THESIS = {"twist_difference": CLAIMS.value("vehicle_models.twist_difference"),
 n_cars, speed, length = cm.n_cars, cm.car_speed, cm.tunnel_length
 
 
-def _params(c) -> dict[str, Any]:
-    return (((c.config.get("vehicles") or {}).get("car") or {}).get("parameters")) or {}
-
-
 def model(c) -> str:
-    return str(_params(c).get("vehicle_model", "car_6dof"))
+    return str(c.vehicle_param("vehicle_model", "car_6dof", vehicle="car"))
 
 
 def rail(c) -> str:
-    return str((c.config.get("track") or {}).get("irregularity", "none"))
+    return str(c.config.track.irregularity)
 
 
 def entry(c) -> float:
@@ -94,8 +90,7 @@ def _peak(c, q: str) -> float | None:
 
 def torsion_thesis(c) -> bool:
     """The case runs the thesis' (diametral) torsional inertia."""
-    p = (c.config.get("tunnel") or {}).get("parameters") or {}
-    return int(p.get("section.torsional_inertia_model", 0) or 0) == 1
+    return int(c.tunnel_param("section.torsional_inertia_model", 0) or 0) == 1
 
 
 def _family(c) -> tuple:
@@ -173,12 +168,12 @@ def _starts(fmu: str | None) -> dict[str, Any]:
 def _param(c, who: str, name: str) -> float | None:
     """A parameter of the run: the configuration's value, else the FMU's start value."""
     if who == "tunnel":
-        table = c.config.get("tunnel") or {}
+        v, fmu = c.tunnel_param(name), c.config.tunnel.fmu
     else:
-        table = (c.config.get("vehicles") or {}).get("car") or {}
-    v = (table.get("parameters") or {}).get(name)
+        car = c.vehicle("car")
+        v, fmu = c.vehicle_param(name, vehicle="car"), car.fmu if car else None
     if v is None:
-        v = _starts(table.get("fmu")).get(name)
+        v = _starts(fmu).get(name)
     return cm._num(v)
 
 
@@ -193,8 +188,7 @@ def quasi_static(c) -> dict[str, float] | None:
     EI, GJ, kz, kp = (cm.tunnel_calculated(c, k) for k in ("section.EI", "section.GJ", "foundation.kf_z",
                                                             "foundation.kf_phi"))
     W = static_wheel_load(c)
-    trains = c.config.get("trains") or [{}]
-    track = int(trains[0].get("track", 1) or 1)
+    track = int(c.train().track or 1)
     e = _param(c, "tunnel", f"rail.eccentricity_{track}")
     nz, nphi = _param(c, "tunnel", "tunnel.n_modes_z"), _param(c, "tunnel", "tunnel.n_modes_phi")
     Lb, Lc = _param(c, "car", "car.L_b"), _param(c, "car", "car.L_c")
@@ -202,7 +196,7 @@ def quasi_static(c) -> dict[str, float] | None:
     if None in (EI, GJ, kz, kp, W, e, nz, nphi, Lb, Lc):
         return None
     L = length(c)
-    pitch = float(trains[0].get("car_length", 25.0) or 25.0)
+    pitch = float(c.train().car_length or 25.0)
     wheel = np.array([0.0, Lb, Lc, Lc + Lb])[: int(nw)]
     offs = np.concatenate([-(k * pitch) - wheel for k in range(n_cars(c))])
     heads = np.linspace(0.0, L - offs.min(), 4001)
@@ -452,7 +446,7 @@ def _row_passage(v: float, members) -> list[str] | None:
     L = length(members[0])
     Lb, Lc = _param(members[0], "car", "car.L_b"), _param(members[0], "car", "car.L_c")
     tail = (Lb or 0) + (Lc or 0)
-    pitch = float((members[0].config.get("trains") or [{}])[0].get("car_length", 25.0) or 25.0)
+    pitch = float(members[0].train().car_length or 25.0)
     th = THESIS["passage"].get(v)
     return [f"passage time t = L/V at {v:g} m/s (eq. 6.1)",
             f"{th:g} s (eq. 6.1{'a' if v == 50 else 'b'}, L = {THESIS['L']:g} m)" if th else "-",
