@@ -106,6 +106,101 @@ class CalculatedParameters:
 
 
 @dataclass
+class SperlingIndex(Record):
+    """One Sperling index of one carbody channel (``report.sperling[<channel>][<index>]``):
+    the line-sum and PSD evaluations, on Sperling's scale and in the thesis' m/s² units,
+    and their classes (docs/comfort.md)."""
+
+    channel: str = opt()                  # az_centre, az_front, az_rear, ay_centre
+    index: str = opt()                    # quality, comfort_vertical, comfort_lateral
+    line_sum: float | None = opt()
+    psd: float | None = opt()
+    line_sum_thesis: float | None = opt()
+    psd_thesis: float | None = opt()
+    class_line_sum: str = opt()
+    class_psd: str = opt()
+
+
+@dataclass
+class ThesisMsdv(Record):
+    """The thesis' motion sickness dose value (eqs. 7.1-7.3): MSDV, VI, IR and its feeling."""
+
+    msdv: float | None = opt()
+    vi: float | None = opt()
+    ir: float | None = opt()
+    ir_feeling: str = opt()
+    k_z: float = opt()
+    w_d: float = opt()
+    duration_s: float = opt()
+    note: str = opt()
+
+
+@dataclass
+class IsoMsdv(Record):
+    """ISO 2631-1's motion sickness dose value and vomiting incidence (Wf-weighted a_z)."""
+
+    msdv: float | None = opt()
+    vi_percent: float | None = opt()
+    wf_rms: float | None = opt()
+    duration_s: float = opt()
+
+
+@dataclass
+class En12299(Record):
+    """EN 12299's simplified mean comfort N_MV and the 95th percentiles it is built from."""
+
+    n_mv: float | None = opt()
+    scale: str = opt()
+    a_xp95: float | None = opt()
+    a_yp95: float | None = opt()
+    a_zp95: float | None = opt()
+    n_blocks: int = opt()
+    block_s: float = opt()
+    duration_s: float = opt()
+    short_record: bool = opt()
+    longitudinal_zero: bool = opt()
+    notes: list[str] = opt()
+
+
+@dataclass
+class ComfortReport(Record):
+    """The comfort evaluation of one car's record over its window (``comfort.report``,
+    :func:`sft_harness.comfort.evaluate_record` without its time series)."""
+
+    fs: float = opt()
+    window_start_s: float = opt()
+    window_end_s: float = opt()
+    duration_s: float = opt()
+    n_samples: int = opt()
+    preroll_s: float = opt()
+    band_hz: list[float] = opt()
+    filter_method: str = opt()
+    #: channel (az_centre, az_front, az_rear, ay_centre) -> index -> the Sperling index
+    sperling: dict[str, dict[str, SperlingIndex]] = opt()
+    msdv_thesis: ThesisMsdv = opt()
+    msdv_iso: IsoMsdv = opt()
+    wf_rms_vertical: float | None = opt()
+    wf_rms_lateral: float | None = opt()
+    en12299: En12299 = opt()
+    warnings: list[str] = opt()
+    notes: list[str] = opt()
+
+
+@dataclass
+class CarComfort(Record):
+    """summary.json ``cars[<label>].comfort``: the comfort over the crossing window
+    (docs/comfort.md), or only ``skipped`` (why there is none: no record, too short,
+    recorded too slowly)."""
+
+    window_s: list[float] = opt()
+    sperling_units: str = opt()
+    #: channel -> index -> Sperling's line sum in the configured units
+    sperling_line_sum: dict[str, dict[str, float | None]] = opt()
+    report: ComfortReport = opt()
+    skipped: str = opt()
+
+
+@dataclass
 class CarSummary(Record):
     """summary.json ``cars[<label>]``: one car's placement, extremes, parameters, comfort."""
 
@@ -119,10 +214,8 @@ class CarSummary(Record):
     body_az_max_abs_m_s2: float = opt()
     body_ay_max_abs_m_s2: float = opt()
     calculated: CalculatedParameters = opt()
-    #: the comfort evaluation over the crossing window (docs/comfort.md): window_s,
-    #: sperling_units, sperling_line_sum, report (Sperling per position and index, MSDV,
-    #: EN 12299), or {"skipped": reason}
-    comfort: dict[str, Any] = opt()
+    #: the comfort evaluation over the crossing window, or why there is none
+    comfort: CarComfort = opt()
 
 
 @dataclass

@@ -88,6 +88,51 @@ def test_real_files_validate_against_the_published_schemas(reduced_lc):
     assert any("'many' is not of type 'integer'" in m for m in msgs), msgs
 
 
+def _extra_keys(value, where: str) -> list[str]:
+    """Every key a typed object read from a file holds as a newer minor version's (extra)."""
+    if isinstance(value, result_types.Record):
+        out = [f"{where}.{k}" for k in value.extra]
+        for f in result_types._fields(value):
+            out += _extra_keys(getattr(value, f.name), f"{where}.{f.name}")
+        return out
+    if isinstance(value, dict):
+        return [x for k, v in value.items() for x in _extra_keys(v, f"{where}.{k}")]
+    if isinstance(value, list):
+        return [x for i, v in enumerate(value) for x in _extra_keys(v, f"{where}[{i}]")]
+    return []
+
+
+@needs_tunnel
+def test_the_comfort_sub_report_is_typed_to_its_last_key(reduced_lc):
+    """A car's comfort in summary.json reads as CarComfort: the Sperling indices, both MSDVs
+    and EN 12299 as attributes; no key of a real file is left over as unknown; the schema
+    checks the types inside it."""
+    for path in sorted(reduced_lc.glob("cases/*/summary.json")):
+        typed = result_types.read_summary(path)
+        assert not _extra_keys(typed, "summary"), (path, _extra_keys(typed, "summary")[:5])
+        car = typed.cars["T1.car1"].comfort
+        assert isinstance(car, result_types.CarComfort) and car.skipped is None
+        rep = car.report
+        assert rep.sperling["az_centre"]["quality"].line_sum == car.sperling_line_sum["az_centre"]["quality"]
+        assert rep.sperling["ay_centre"]["comfort_lateral"].channel == "ay_centre"
+        assert rep.en12299.n_mv > 0 and rep.msdv_iso.msdv > 0 and rep.msdv_thesis.ir_feeling
+        assert rep.window_end_s - rep.window_start_s == pytest.approx(rep.duration_s)
+    bad = json.loads((sorted(reduced_lc.glob("cases/*/summary.json"))[0]).read_text())
+    bad["cars"]["T1.car1"]["comfort"]["report"]["en12299"]["n_blocks"] = "two"
+    msgs = [e.message for e in _validator("summary").iter_errors(bad)]
+    assert any("'two' is not of type 'integer'" in m for m in msgs), msgs
+
+
+def test_a_skipped_comfort_reads_as_its_reason_and_writes_back_unchanged():
+    data = _minimal_summary("1.0")
+    data["cars"]["T1.car1"] = {"train": "T1", "speed_m_s": 100.0, "track": 1, "x_start_m": -100.0,
+                               "contacts": [1, 2], "comfort": {"skipped": "nothing recorded"}}
+    typed = result_types.from_obj(result_types.RunSummary, data)
+    assert typed.cars["T1.car1"].comfort.skipped == "nothing recorded"
+    assert typed.cars["T1.car1"].comfort.report is None
+    assert result_types.to_obj(typed) == data
+
+
 def test_published_schemas_are_generated_from_the_types():
     """docs/schema/*.schema.json are what `python -m sft_harness.result_types docs/schema` writes."""
     for kind in ("summary", "study"):
