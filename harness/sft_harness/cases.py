@@ -18,7 +18,8 @@ import numpy as np
 
 from . import study as studymod
 from .config import Config, ConfigError, Train, TunnelSettings, VehicleType, load_config
-from .result_types import KeyFigures, RunSummary, StudyIndex, key_figures, read_study, read_summary
+from .result_types import (CarFigures, KeyFigures, RunSummary, SeriesStats, StudyIndex, key_figures, read_study,
+                           read_summary)
 from .thesis_claims import CLAIMS
 
 #: Table 6.1 with Table 5.8's regular waves: LC -> (wave height m, period s, current m/s);
@@ -40,6 +41,9 @@ def lc_name(lc: int | None) -> str:
 # The cases as the report sees them
 # --------------------------------------------------------------------------------------
 
+#: a channel the case did not record
+_NO_STATS = SeriesStats(**{f: None for f in SeriesStats.__dataclass_fields__ if f not in ("extra", "absent")})
+
 
 @dataclass
 class CaseData:
@@ -54,7 +58,6 @@ class CaseData:
     error: str | None
     folder: Path
     figures: KeyFigures
-    row: dict[str, Any]           # the study's flat summary row (sft_harness.study.summary_rows)
     #: the resolved configuration the case ran with (its config.toml; where the folder has
     #: none yet, the defaults without vehicles or trains: nothing the case did not set)
     config: Config = field(default_factory=Config)
@@ -95,6 +98,18 @@ class CaseData:
         """The first vehicle type is the 6-DOF car with Table 5.10's parameters (no
         vehicle_model other than car_6dof, no car mass of its own); True where none is set."""
         return self.vehicle_param("vehicle_model", "car_6dof") == "car_6dof" and self.vehicle_param("car.m_c") is None
+
+    @property
+    def car(self) -> CarFigures:
+        """The first car's key figures (comfort, MSDV, N_MV ...; all None where no car ran)."""
+        return self.figures.first_car() or CarFigures()
+
+    def midspan_stats(self, q: str) -> SeriesStats:
+        """The midspan monitor's figures of channel `q` (w_y, w_z, phi, a_y, a_z; all None
+        where not recorded)."""
+        mid = self.figures.midspan
+        stats = getattr(mid, q, None) if mid is not None else None
+        return stats if stats is not None else _NO_STATS
 
     @property
     def waves(self) -> tuple[float, float] | None:
@@ -202,7 +217,7 @@ def load_cases(folder: Path) -> tuple[StudyIndex, list[CaseData], studymod.Study
     index = read_index(folder)
     ss_from = float((index.report or {}).get("steady_state_from", 0.0))
     st = _study(index, folder)
-    records, figures = {}, {}
+    out = []
     for c in index.cases:
         cf = folder / (c.folder or f"cases/{c.label}")
         fig = c.figures
@@ -211,17 +226,9 @@ def load_cases(folder: Path) -> tuple[StudyIndex, list[CaseData], studymod.Study
         status = c.status
         if status in (None, "pending") and studymod.finished_ok(cf):
             status = "ok"
-        figures[c.label] = fig or KeyFigures()
-        records[c.label] = {"status": status, "skipped": c.skipped, "error": c.error, "wall_s": c.wall_s,
-                            "figures": to_plain(fig)}
-    rows = {r["label"]: r for r in studymod.summary_rows(st, records)}
-    out = []
-    for c in index.cases:
-        cf = folder / (c.folder or f"cases/{c.label}")
-        rec = records[c.label]
         cfg, length = read_case_config(cf / "config.toml")
-        cd = CaseData(label=c.label, group=c.group or "", values=c.values or {}, status=rec["status"] or "pending",
-                      error=rec["error"], folder=cf, figures=figures[c.label], row=rows[c.label],
+        cd = CaseData(label=c.label, group=c.group or "", values=c.values or {}, status=status or "pending",
+                      error=c.error, folder=cf, figures=fig or KeyFigures(),
                       config=cfg or Config(vehicles={}, trains=[]), length_m=length, summary=_summary(cf / "summary.json"))
         cd.lc = identify_lc(cfg.tunnel if cfg is not None else None)
         cd.rigid = cd.config.tunnel.fmu == "rigid"
@@ -233,6 +240,6 @@ def load_cases(folder: Path) -> tuple[StudyIndex, list[CaseData], studymod.Study
 
 
 def to_plain(fig: KeyFigures | None) -> dict[str, Any]:
-    """Key figures as the plain dict the study's summary rows read (sft_harness.study.summary_rows)."""
+    """Key figures as the plain dict they are in study.json ({} where there are none)."""
     from .result_types import to_obj
     return to_obj(fig) if fig is not None else {}

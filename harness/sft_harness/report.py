@@ -23,7 +23,7 @@ from .sections import overview
 from . import study as studymod
 from .cases import CaseData, identify_lc, lc_name, load_cases  # noqa: F401 (the report's readers)
 from .render import Doc, heading_anchor, rel as _rel, to_html, to_markdown
-from .result_types import StudyIndex
+from .result_types import KeyFigures, StudyIndex
 from .study import THESIS_SPERLING_FACTOR, _f
 from .thesis_claims import CLAIMS
 
@@ -165,31 +165,15 @@ def write_report(folder: str | Path, embed: bool = False) -> dict[str, Path]:
 
 def _case_tables(doc: Doc, cases: list[CaseData], folder: Path) -> None:
     """The key figures of every case, the checks, and every case's own plots."""
-    rows = [c.row for c in cases]
     doc.h(2, "Key figures per case")
     doc.h(3, "Tunnel at midspan")
     doc.table(["case", "load case", "V [m/s]", "status", "heave min / max [m]", "heave ± [m]", "sway min / max [m]",
                "sway ± [m]", "twist max [µrad]", "a_y / a_z max [m/s²]", "cable T min [MN]"],
-              [[r["label"], lc_name(c.lc) if c.lc is not None else ("rigid track" if c.rigid else "-"),
-                _f(c.speed, "g"), r["status"], f"{_f(r['heave_min'], '.4f')} / {_f(r['heave_max'], '.4f')}",
-                _f(r["heave_half_range"], ".4f"), f"{_f(r['sway_min'], '.4f')} / {_f(r['sway_max'], '.4f')}",
-                _f(r["sway_half_range"], ".4f"),
-                _f(None if r["twist_max_abs"] is None else r["twist_max_abs"] * 1e6, ".3g"),
-                f"{_f(r['a_y_max_abs'], '.3g')} / {_f(r['a_z_max_abs'], '.3g')}",
-                _f(None if r["cable_min_tension_N"] is None else r["cable_min_tension_N"] / 1e6, ".3g")]
-               for r, c in zip(rows, cases)])
+              [_midspan_row(c) for c in cases])
     doc.h(3, "Carbody comfort (first car, over its crossing)")
-
-    def w(r, k):
-        return f"{_f(r[k], '.3f')} ({_f(r[k + '_thesis'], '.3f')})"
-
     doc.table(["case", "az / ay max [m/s²]", "W ride quality", "W comfort vertical", "W comfort lateral",
                "MSDV thesis [m/s^1.5] (IR)", "MSDV ISO [m/s^1.5] (VI %)", "N_MV", "comfort checks"],
-              [[r["label"], f"{_f(r['body_az_max_abs_m_s2'], '.3g')} / {_f(r['body_ay_max_abs_m_s2'], '.3g')}",
-                w(r, "W_quality_az_centre"), w(r, "W_comfort_vertical_az_centre"), w(r, "W_comfort_lateral_ay_centre"),
-                f"{_f(r['msdv_thesis'], '.3g')} ({_f(r['ir_thesis'], '.2g')})",
-                f"{_f(r['msdv_iso'], '.3g')} ({_f(r['vi_iso_percent'], '.2g')})", _f(r["n_mv"], ".2f"),
-                _comfort_cell(r)] for r in rows])
+              [_comfort_row(c) for c in cases])
     doc.p("W: Sperling index on Sperling's scale (cm/s²), the thesis' m/s² value in brackets; limits 3.0 (ride"
           " quality, 'satisfactory') and 2.5 (ride comfort, 'more pronounced but not unpleasant'). The carbody's"
           " largest lateral accelerations are spikes at the two shores: the car has no lateral suspension and follows"
@@ -203,7 +187,7 @@ def _case_tables(doc: Doc, cases: list[CaseData], folder: Path) -> None:
         doc.table(hdr, crow)
         per = Doc()
         per.table(["case", "passed", "not passed"],
-                  [[r["label"], _checks_cell(r), "; ".join(r["checks_failed"]) or "-"] for r in rows])
+                  [[c.label, _checks_cell(c.figures), "; ".join(c.figures.checks_failed or []) or "-"] for c in cases])
         doc.details("Every case's checks", per)
     doc.h(2, "Every case's own plots")
     for c in cases:
@@ -217,19 +201,43 @@ def _case_tables(doc: Doc, cases: list[CaseData], folder: Path) -> None:
                     f" {_f(c.speed, 'g')} m/s): {c.status}", d)
 
 
-def _comfort_cell(r: Mapping[str, Any]) -> str:
-    if r["status"] != "ok":
-        return "FAIL (run failed)" if r["status"] == "failed" else r["status"]
-    bad = [k for k, g in (r.get("check_groups") or {}).items()
-           if k.startswith(("Sperling", "EN 12299", "thesis illness", "ISO 2631")) and not g["passed"]]
+def _midspan_row(c: CaseData) -> list[str]:
+    wz, wy, phi = c.midspan_stats("w_z"), c.midspan_stats("w_y"), c.midspan_stats("phi")
+    tension = c.figures.tunnel.cable_min_tension_N if c.figures.tunnel is not None else None
+    return [c.label, lc_name(c.lc) if c.lc is not None else ("rigid track" if c.rigid else "-"),
+            _f(c.speed, "g"), c.status, f"{_f(wz.min, '.4f')} / {_f(wz.max, '.4f')}",
+            _f(wz.steady_half_range, ".4f"), f"{_f(wy.min, '.4f')} / {_f(wy.max, '.4f')}",
+            _f(wy.steady_half_range, ".4f"),
+            _f(None if phi.max_abs is None else phi.max_abs * 1e6, ".3g"),
+            f"{_f(c.midspan_stats('a_y').max_abs, '.3g')} / {_f(c.midspan_stats('a_z').max_abs, '.3g')}",
+            _f(None if tension is None else tension / 1e6, ".3g")]
+
+
+def _comfort_row(c: CaseData) -> list[str]:
+    car = c.car
+
+    def w(index: str) -> str:  # Sperling's scale, the thesis' units in brackets
+        return f"{_f(getattr(car, index), '.3f')} ({_f(getattr(car, index + '_thesis'), '.3f')})"
+
+    return [c.label, f"{_f(car.body_az_max_abs_m_s2, '.3g')} / {_f(car.body_ay_max_abs_m_s2, '.3g')}",
+            w("W_quality_az_centre"), w("W_comfort_vertical_az_centre"), w("W_comfort_lateral_ay_centre"),
+            f"{_f(car.msdv_thesis, '.3g')} ({_f(car.ir_thesis, '.2g')})",
+            f"{_f(car.msdv_iso, '.3g')} ({_f(car.vi_iso_percent, '.2g')})", _f(car.n_mv, ".2f"), _comfort_cell(c)]
+
+
+def _comfort_cell(c: CaseData) -> str:
+    if c.status != "ok":
+        return "FAIL (run failed)" if c.status == "failed" else c.status
+    bad = [k for k, g in (c.figures.check_groups or {}).items()
+           if k.startswith(("Sperling", "EN 12299", "thesis illness", "ISO 2631")) and not g.passed]
     return "pass" if not bad else "FAIL: " + ", ".join(bad)
 
 
-def _checks_cell(r: Mapping[str, Any]) -> str:
-    if r["checks_total"] is None:
+def _checks_cell(fig: KeyFigures) -> str:
+    if fig.checks_total is None:
         return "-"
-    ok = r["checks_passed"] == r["checks_total"]
-    return f"{'pass' if ok else 'FAIL'} {r['checks_passed']}/{r['checks_total']}"
+    ok = fig.checks_passed == fig.checks_total
+    return f"{'pass' if ok else 'FAIL'} {fig.checks_passed}/{fig.checks_total}"
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -263,7 +263,7 @@ def fig_carbody_spectra(cases: list[CaseData], path: Path, panel_axis: str | Non
 
 def fig_sperling(cases: list[CaseData], path: Path, panel_axis: str | None) -> Path | None:
     plt = figures.plt()
-    cc = [c for c in cases if c.ok and c.row.get("W_quality_az_centre") is not None]
+    cc = [c for c in cases if c.ok and c.car.W_quality_az_centre is not None]
     if not cc:
         return None
     panels = _panels(cc, panel_axis)
@@ -275,7 +275,7 @@ def fig_sperling(cases: list[CaseData], path: Path, panel_axis: str | None) -> P
     for ax, (ptitle, members) in zip(axes[:, 0], panels):
         x = np.arange(len(members))
         for j, (k, lab, colour) in enumerate(keys):
-            vals = [c.row.get(k) or 0.0 for c in members]
+            vals = [getattr(c.car, k) or 0.0 for c in members]
             ax.bar(x + (j - 1) * 0.27, vals, 0.27, color=colour, label=lab)
         ax.axhline(3.0, color="C0", lw=0.8, ls="--", label="limit ride quality 3.0 (Table 3.1 'satisfactory')")
         ax.axhline(2.5, color="C1", lw=0.8, ls="--", label="limit ride comfort 2.5 (Table 3.2)")
@@ -302,7 +302,7 @@ def fig_sperling(cases: list[CaseData], path: Path, panel_axis: str | None) -> P
 
 def fig_motion_sickness(cases: list[CaseData], path: Path) -> Path | None:
     plt = figures.plt()
-    cc = [c for c in cases if c.ok and c.row.get("ir_thesis") is not None and c.lc is not None and c.group != "variant"]
+    cc = [c for c in cases if c.ok and c.car.ir_thesis is not None and c.lc is not None and c.group != "variant"]
     if not cc:
         return None
     speeds = sorted({c.speed for c in cc if c.speed})
@@ -312,14 +312,14 @@ def fig_motion_sickness(cases: list[CaseData], path: Path) -> Path | None:
     x = np.arange(len(lcs))
     w = 0.8 / (2 * len(speeds) + 1)
     for j, v in enumerate(speeds):
-        ir = [next((c.row["ir_thesis"] for c in cc if c.lc == lc and c.speed == v), np.nan) for lc in lcs]
+        ir = [next((c.car.ir_thesis for c in cc if c.lc == lc and c.speed == v), np.nan) for lc in lcs]
         ax.bar(x + (2 * j - len(speeds)) * w, ir, w, color=f"C{j}", label=f"this project, eq. 7.1 as written, {v:g} m/s")
         ax.bar(x + (2 * j + 1 - len(speeds)) * w, np.array(ir) / math.sqrt(THESIS["dt"]), w, color=f"C{j}", alpha=0.45,
                hatch="//", label=f"... as a sum over 10 ms samples without dt, {v:g} m/s")
     th = [TABLE_7_3.get(lc, np.nan) for lc in lcs]
     ax.plot(x + len(speeds) * w, th, "k*", ms=10, label="thesis Table 7.3")
     ax.set_yscale("log")
-    vals = [c.row["ir_thesis"] for c in cc if c.row.get("ir_thesis")] + [v for v in th if v == v]
+    vals = [c.car.ir_thesis for c in cc if c.car.ir_thesis] + [v for v in th if v == v]
     if vals:
         ax.set_ylim(min(vals) / 3, max(max(vals) / math.sqrt(THESIS["dt"]), max(vals)) * 12)
     ax.set_xticks(x)
@@ -330,7 +330,7 @@ def fig_motion_sickness(cases: list[CaseData], path: Path) -> Path | None:
     ax.legend(fontsize=6.5, loc="upper left", ncol=2, framealpha=0.9)
     ax = axes[1]
     for j, v in enumerate(speeds):
-        vals = [next((c.row["vi_iso_percent"] for c in cc if c.lc == lc and c.speed == v), np.nan) for lc in lcs]
+        vals = [next((c.car.vi_iso_percent for c in cc if c.lc == lc and c.speed == v), np.nan) for lc in lcs]
         ax.bar(x + (j - (len(speeds) - 1) / 2) * 0.35, vals, 0.35, color=f"C{j}", label=f"{v:g} m/s")
     ax.set_xticks(x)
     ax.set_xticklabels([f"LC{lc}" if lc else "still" for lc in lcs])
@@ -545,20 +545,20 @@ def _table_6_4_rows(by: dict[tuple[int, float], CaseData], cases: list[CaseData]
     """Sperling indices of the single car against Table 6.4."""
     rows: list[list[str]] = []
     c8 = by.get((8, 100.0))
-    if c8 is not None and c8.row.get("W_quality_az_centre_thesis") is not None:
+    if c8 is not None and c8.car.W_quality_az_centre_thesis is not None:
         q, cm = TABLE_6_4["single train car"]
-        oq, oc = c8.row["W_quality_az_centre_thesis"], c8.row["W_comfort_vertical_az_centre_thesis"]
+        oq, oc = c8.car.W_quality_az_centre_thesis, c8.car.W_comfort_vertical_az_centre_thesis
         var = {c.label: c for c in cases if c.ok and c.group == "variant"}
         extra = []
         for lab, c in var.items():
-            if c.row.get("W_quality_az_centre_thesis") is not None:
-                extra.append(f"{lab}: {c.row['W_quality_az_centre_thesis']:.4f} / "
-                             f"{c.row['W_comfort_vertical_az_centre_thesis']:.4f}")
+            if c.car.W_quality_az_centre_thesis is not None:
+                extra.append(f"{lab}: {c.car.W_quality_az_centre_thesis:.4f} / "
+                             f"{c.car.W_comfort_vertical_az_centre_thesis:.4f}")
         rows.append(["Sperling ride quality / ride comfort (vertical), single car, thesis units (m/s²)",
                      f"{q} / {cm} (Table 6.4; LC and speed not stated: LC8 at 100 m/s assumed, the case of"
                      " Figs. 6.12, 6.15)",
                      f"{oq:.4f} / {oc:.4f} (LC8, 100 m/s, centre, line sum); on Sperling's scale"
-                     f" {c8.row['W_quality_az_centre']:.3f} / {c8.row['W_comfort_vertical_az_centre']:.3f}"
+                     f" {c8.car.W_quality_az_centre:.3f} / {c8.car.W_comfort_vertical_az_centre:.3f}"
                      + (f"; variants {'; '.join(extra)}" if extra else ""),
                      f"{_pct(oq, q)} / {_pct(oc, cm)}",
                      f"agrees within 3 % in the thesis' units. Units: the thesis fed m/s² into Sperling's formula, whose"
@@ -576,7 +576,7 @@ def _table_6_4_rows(by: dict[tuple[int, float], CaseData], cases: list[CaseData]
 def _table_7_3_rows(by: dict[tuple[int, float], CaseData]) -> list[list[str]]:
     """The illness rating against Table 7.3."""
     rows: list[list[str]] = []
-    irs = [(lc, v, c.row.get("ir_thesis")) for (lc, v), c in by.items() if lc in TABLE_7_3 and c.row.get("ir_thesis")]
+    irs = [(lc, v, c.car.ir_thesis) for (lc, v), c in by.items() if lc in TABLE_7_3 and c.car.ir_thesis]
     if irs:
         speeds = sorted({v for _, v, _ in irs})
         ours = "; ".join(f"{v:g} m/s: {_rng([ir for _, vv, ir in irs if vv == v], '.2g')}" for v in speeds)
@@ -742,7 +742,7 @@ def _comfort_answer(cases: list[CaseData], by: dict[tuple[int, float], CaseData]
     rigid = {c.speed: c for c in cases if c.ok and c.rigid and c.group != "variant"}
     lines, bad_speeds = [], []
     for v in speeds:
-        cs = [c for c in by.values() if c.speed == v and c.row.get("W_quality_az_centre") is not None]
+        cs = [c for c in by.values() if c.speed == v and c.car.W_quality_az_centre is not None]
         if not cs:
             continue
         s, bad = _comfort_at_speed(v, cs, rigid)
@@ -765,11 +765,11 @@ def _comfort_answer(cases: list[CaseData], by: dict[tuple[int, float], CaseData]
 def _comfort_at_speed(v: float, cs: list[CaseData], rigid: dict[float, CaseData]) -> tuple[str, bool]:
     """The comfort answer at one speed and whether a comfort check failed there."""
     bad = False
-    wq = [c.row["W_quality_az_centre"] for c in cs]
-    wc = [c.row["W_comfort_vertical_az_centre"] for c in cs]
-    wl = [c.row["W_comfort_lateral_ay_centre"] for c in cs]
-    nmv = [c.row["n_mv"] for c in cs if c.row.get("n_mv") is not None]
-    vi = [c.row["vi_iso_percent"] for c in cs if c.row.get("vi_iso_percent") is not None]
+    wq = [c.car.W_quality_az_centre for c in cs]
+    wc = [c.car.W_comfort_vertical_az_centre for c in cs]
+    wl = [c.car.W_comfort_lateral_ay_centre for c in cs]
+    nmv = [c.car.n_mv for c in cs if c.car.n_mv is not None]
+    vi = [c.car.vi_iso_percent for c in cs if c.car.vi_iso_percent is not None]
     failing = sorted({c.label for c in cs if any(not g.passed for k, g in (c.figures.check_groups or {})
                                                  .items() if k.startswith(("Sperling", "EN 12299", "thesis illness",
                                                                            "ISO 2631")))})
@@ -785,11 +785,11 @@ def _comfort_at_speed(v: float, cs: list[CaseData], rigid: dict[float, CaseData]
     if vi:
         s += f" ISO 2631-1 vomiting incidence {_rng(vi, '.2g')} %: no motion sickness in one crossing."
     r = rigid.get(v)
-    if r is not None and r.row.get("W_quality_az_centre") is not None:
-        d = max(abs(x - r.row["W_quality_az_centre"]) for x in wq)
+    if r is not None and r.car.W_quality_az_centre is not None:
+        d = max(abs(x - r.car.W_quality_az_centre) for x in wq)
         irr = r.config.track
-        s += (f" The rigid track gives W = {r.row['W_quality_az_centre']:.3f} (vertical comfort"
-              f" {r.row['W_comfort_vertical_az_centre']:.3f}): the tunnel and the sea state change the vertical"
+        s += (f" The rigid track gives W = {r.car.W_quality_az_centre:.3f} (vertical comfort"
+              f" {r.car.W_comfort_vertical_az_centre:.3f}): the tunnel and the sea state change the vertical"
               f" indices by at most {d:.3f}. The vertical ride is the rail irregularity's"
               f" ({float(irr.amplitude) * 1e3:g} mm over {float(irr.wavelength):g} m, felt at"
               f" V/γ0 = {v / float(irr.wavelength):g} Hz; Table 5.10's 34 t carbody bounces at 1.31 Hz). The sea"
@@ -863,15 +863,15 @@ def load_case_findings(cases: list[CaseData]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     if not main:
         return out
-    worst = max(main, key=lambda c: (c.row.get("W_quality_az_centre") or 0.0))
-    out["worst_ride_quality"] = {"case": worst.label, "value": worst.row.get("W_quality_az_centre")}
+    worst = max(main, key=lambda c: (c.car.W_quality_az_centre or 0.0))
+    out["worst_ride_quality"] = {"case": worst.label, "value": worst.car.W_quality_az_centre}
     heave = max(main, key=lambda c: _half_range(c, "w_z") or 0)
     out["largest_heave_oscillation"] = {"case": heave.label, "value": _half_range(heave, "w_z")}
-    out["all_checks_passed"] = all(not c.row.get("checks_failed") for c in main)
+    out["all_checks_passed"] = all(not c.figures.checks_failed for c in main)
     out["runs"] = len(main)
     out["comfort_failed_runs"] = [c.label for c in main if any(x.startswith("Sperling") for x in
-                                                               (c.row.get("checks_failed") or []))]
+                                                               (c.figures.checks_failed or []))]
     out["failed_checks"] = sorted({studymod.check_group(x.split(" at ")[0]) for c in main
-                                   for x in (c.row.get("checks_failed") or [])})
+                                   for x in (c.figures.checks_failed or [])})
     return out
 

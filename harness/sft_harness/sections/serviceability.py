@@ -96,14 +96,14 @@ def exposure_rows(cases: list) -> tuple[list[str], list[list[str]]]:
     for c in sorted(cases, key=lambda c: (c.speed or 0, c.lc)):
         car = common.car_labels(c)
         w = common.window(c)
-        r = c.row
+        r = c.car
         T = (w[1] - w[0]) if w else None
-        vi, ir = r.get("vi_iso_percent"), r.get("ir_thesis")
+        vi, ir = r.vi_iso_percent, r.ir_thesis
         t_vi = T * (VI_LIMIT_PERCENT / vi) ** 2 / 3600 if T and vi else None
         t_ir = T * (IR_UNWELL / ir) ** 2 / 3600 if T and ir else None
-        rows.append([_label(c), common.f(T, ".1f"), common.f(r.get("msdv_iso"), ".3g"), common.f(vi, ".2g"),
+        rows.append([_label(c), common.f(T, ".1f"), common.f(r.msdv_iso, ".3g"), common.f(vi, ".2g"),
                      common.f(t_vi, ".3g"), common.f(ir, ".2g"), common.f(t_ir, ".3g"),
-                     common.f(r.get("n_mv"), ".2f"), common.f(r.get("W_comfort_vertical_az_centre"), ".2f")]
+                     common.f(r.n_mv, ".2f"), common.f(r.W_comfort_vertical_az_centre, ".2f")]
                     if car else [_label(c), *["-"] * 8])
     return header, rows
 
@@ -196,8 +196,8 @@ def comparison(cases: list) -> list[list[str]]:
         rows.append(["time to cross", "10 - 20 s depending on the speed (Section 7.4)",
                      f"{times[0]:g} - {times[-1]:g} s (each car's crossing window: L/V plus the car's length)",
                      "agrees", "the car's own length (25 m) adds 0.25 - 0.5 s to L/V."])
-    vi = [c.row.get("vi_iso_percent") for c in cases if c.row.get("vi_iso_percent") is not None]
-    ir = [c.row.get("ir_thesis") for c in cases if c.row.get("ir_thesis") is not None]
+    vi = [c.car.vi_iso_percent for c in cases if c.car.vi_iso_percent is not None]
+    ir = [c.car.ir_thesis for c in cases if c.car.ir_thesis is not None]
     if ir:
         rows.append(["illness rating over one crossing", "0.010 - 0.014, 'non-disturbing' (Table 7.3)",
                      f"{min(ir):.2g} - {max(ir):.2g} (eqs. 7.1-7.3 as written)", "see the load-case table",
@@ -235,7 +235,7 @@ def answers(cases: list) -> tuple[list[str], dict[str, Any]]:
         out.append(f"**Is the structure serviceable in the storm?** {len(ok)} of {len(cases)} load-case runs pass every"
                    f" structural check of Tables 1.1 and 7.1; the check closest to its limit is {short} at"
                    f" {r * 100:.0f} % of the limit ({_label(c)}).")
-    vis = [(c.row.get("vi_iso_percent"), c) for c in cases if c.row.get("vi_iso_percent")]
+    vis = [(c.car.vi_iso_percent, c) for c in cases if c.car.vi_iso_percent]
     if vis:
         v, c = max(vis, key=lambda x: x[0])
         T = common.window(c)
