@@ -125,7 +125,7 @@ class CaseData:
 
     @property
     def car_label(self) -> str | None:
-        return next(iter(self.figures.cars or {}), None)
+        return next(iter(self.figures.cars), None)
 
     def series(self) -> dict[str, np.ndarray]:
         """Midspan monitor channels (w_y, w_z, phi, a_y, a_z) and the first car's body.*."""

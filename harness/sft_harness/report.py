@@ -46,7 +46,7 @@ def checks_table(cases: list[CaseData]) -> tuple[list[str], list[list[str]]]:
     for c in cases:
         if not c.ok:
             continue
-        for k, g in (c.figures.check_groups or {}).items():
+        for k, g in c.figures.check_groups.items():
             f = fams.setdefault(k, {"limit": g.limit, "units": g.units, "source": g.source or "",
                                     "n": 0, "passed": 0, "worst": None, "failing": []})
             f["n"] += 1
@@ -228,7 +228,7 @@ def _comfort_row(c: CaseData) -> list[str]:
 def _comfort_cell(c: CaseData) -> str:
     if c.status != "ok":
         return "FAIL (run failed)" if c.status == "failed" else c.status
-    bad = [k for k, g in (c.figures.check_groups or {}).items()
+    bad = [k for k, g in c.figures.check_groups.items()
            if k.startswith(("Sperling", "EN 12299", "thesis illness", "ISO 2631")) and not g.passed]
     return "pass" if not bad else "FAIL: " + ", ".join(bad)
 

@@ -14,7 +14,8 @@ without this package.
 Every file carries ``format_version`` ("MAJOR.MINOR"). A reader refuses a file of a newer
 major version (its shape changed) with a message that says so; a newer minor version
 only adds keys, which a reader keeps (:attr:`extra`) and writes back unchanged. Keys a
-file does not have read as None (as ``dict.get`` would) and stay out when the object is
+file does not have read as None (as ``dict.get`` would; the key figures' optional
+mappings, ``cars`` and ``check_groups``, as empty) and stay out when the object is
 written again, so a file read and written again is the same file, byte for byte.
 """
 
@@ -41,6 +42,12 @@ def opt(key: str | None = None) -> Any:
     """A field that a file may leave out: None when absent (as ``dict.get``), and left out
     again when written."""
     return field(default=None, metadata={"key": key} if key else {})
+
+
+def opt_map(key: str | None = None) -> Any:
+    """A mapping a file may leave out: empty when absent (so that it is iterated without a
+    test), and left out again when written."""
+    return field(default_factory=dict, metadata={"key": key} if key else {})
 
 
 @dataclass
@@ -412,9 +419,9 @@ class KeyFigures(Record):
     checks_total: int = opt()
     checks_passed: int = opt()
     checks_failed: list[str] = opt()
-    check_groups: dict[str, CheckGroup] = opt()
+    check_groups: dict[str, CheckGroup] = opt_map()
     tunnel: TunnelFigures = opt()
-    cars: dict[str, CarFigures] = opt()
+    cars: dict[str, CarFigures] = opt_map()
     midspan: Midspan = opt()
     profile: Profile = opt()
     error: str = opt()                           # the figures could not be computed

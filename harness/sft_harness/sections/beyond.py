@@ -147,7 +147,7 @@ def car_labels(c, train: str | None = None) -> list[str]:
 
 def car_value(c, label: str, key: str) -> float | None:
     """One comfort figure of one car."""
-    return cm._num(rt.get((c.figures.cars or {}).get(label), key))
+    return cm._num(rt.get(c.figures.cars.get(label), key))
 
 
 def worst_car(c, key: str, train: str | None = None) -> float | None:

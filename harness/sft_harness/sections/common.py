@@ -43,7 +43,7 @@ _CAR = re.compile(r"^car(?:\[(last|\d+)\])?$")
 
 
 def car_labels(c) -> list[str]:
-    return list((c.figures.cars or {}).keys())
+    return list(c.figures.cars.keys())
 
 
 def _car_label(c, sel: str | None) -> str | None:
@@ -65,7 +65,7 @@ def value(c, path: str) -> float | None:
     m = _CAR.match(head)
     if m:  # the car's key figures, else its calculated parameters
         label = _car_label(c, m.group(1))
-        d = (fig.cars or {}).get(label)
+        d = fig.cars.get(label)
         if rt.has(d, rest):
             return _num(rt.get(d, rest))
         return _num(_calculated(c, label).get(rest))
@@ -128,7 +128,7 @@ def channel(c, name: str) -> tuple[np.ndarray, np.ndarray] | None:
 def window(c, car: str = "car") -> tuple[float, float] | None:
     """A car's crossing window (s)."""
     label = _car_label(c, _CAR.match(car).group(1) if _CAR.match(car) else None)
-    w = rt.get((c.figures.cars or {}).get(label), "window_s")
+    w = rt.get(c.figures.cars.get(label), "window_s")
     return (float(w[0]), float(w[1])) if w else None
 
 
@@ -469,7 +469,7 @@ def car_speed(c) -> float | None:
 
 def n_cars(c) -> int:
     """The number of cars that ran (the recorded cars, else the study's `train` axis)."""
-    return len(c.figures.cars or {}) or int(c.values.get("train") or 1)
+    return len(c.figures.cars) or int(c.values.get("train") or 1)
 
 
 def tunnel_length(c) -> float:

@@ -508,7 +508,7 @@ def _structural_check_rows(wave: list[CaseData]) -> list[list[str]]:
     """The checks of Tables 1.1 and 7.1 the thesis discusses (Section 7.2)."""
     rows: list[list[str]] = []
     if wave:
-        groups = [c.figures.check_groups or {} for c in wave]
+        groups = [c.figures.check_groups for c in wave]
 
         def g(name):
             vals = [gr[name] for gr in groups if name in gr]
@@ -679,7 +679,7 @@ def _critical_load_case_answer(by: dict[tuple[int, float], CaseData]) -> list[st
         acc = best("a", lambda c: c.figures.midspan.a_y.max_abs)
         util = []
         for c in wave:
-            groups = c.figures.check_groups or {}
+            groups = c.figures.check_groups
             struct = {k: g for k, g in groups.items() if g.where in ("monitors",) or "deflection" in k
                       or "(wave)" in k or "acceleration" in k}
             struct = {k: g for k, g in struct.items() if g.worst_ratio is not None}
@@ -703,7 +703,7 @@ def _critical_load_case_answer(by: dict[tuple[int, float], CaseData]) -> list[st
             r, c, k = max(util, key=lambda x: x[0])
             txt += (f" The structural check closest to its limit is '{k}' at {r * 100:.0f} % of the limit"
                     f" ({c.label}); every structural check passes in every load case" if all(
-                        all(g.passed for kk, g in (cc.figures.check_groups or {}).items()
+                        all(g.passed for kk, g in cc.figures.check_groups.items()
                             if not kk.startswith(("Sperling", "EN 12299", "thesis illness", "ISO 2631", "wheel")))
                         for cc in wave) else f" The structural check closest to its limit is '{k}' ({c.label}),"
                                              f" at {r * 100:.0f} % of the limit")
@@ -770,7 +770,7 @@ def _comfort_at_speed(v: float, cs: list[CaseData], rigid: dict[float, CaseData]
     wl = [c.car.W_comfort_lateral_ay_centre for c in cs]
     nmv = [c.car.n_mv for c in cs if c.car.n_mv is not None]
     vi = [c.car.vi_iso_percent for c in cs if c.car.vi_iso_percent is not None]
-    failing = sorted({c.label for c in cs if any(not g.passed for k, g in (c.figures.check_groups or {})
+    failing = sorted({c.label for c in cs if any(not g.passed for k, g in c.figures.check_groups
                                                  .items() if k.startswith(("Sperling", "EN 12299", "thesis illness",
                                                                            "ISO 2631")))})
     s = (f"At **{v:g} m/s**: ride quality W = {_rng(wq)} ('{sperling_class(max(wq), 'quality')}', limit 3.0),"
@@ -797,7 +797,7 @@ def _comfort_at_speed(v: float, cs: list[CaseData], rigid: dict[float, CaseData]
     if failing:
         why = {}
         for c in cs:
-            for k, g in (c.figures.check_groups or {}).items():
+            for k, g in c.figures.check_groups.items():
                 if not g.passed and k.startswith(("Sperling", "EN 12299", "thesis illness", "ISO 2631")):
                     why.setdefault(k, []).append(g)
         reasons = "; ".join(f"{k} up to {max(g.value for g in gs):.3f} > {gs[0].limit:g}"

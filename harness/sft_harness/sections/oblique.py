@@ -98,7 +98,7 @@ def _quiet_from(ctx: Context, c) -> float:
     """Start of the steady state without the cars: 5 s after the last car has left, where
     at least one wave period of record follows; otherwise steady_from. (The car's own dip
     of a few mm would mask the small responses of the oblique seas.)"""
-    ends = [w[1] for w in (v.window_s for v in (c.figures.cars or {}).values()) if w]
+    ends = [w[1] for w in (v.window_s for v in c.figures.cars.values()) if w]
     t_end = cm._num(c.figures.duration_s)
     period = float(c.tunnel_param("waves.period", 8.0))
     if ends and t_end is not None and max(ends) + 5.0 + period <= t_end:

@@ -42,7 +42,7 @@ IR_UNWELL = 1.0
 
 
 def _group(c, family: str) -> CheckGroup | None:
-    groups = c.figures.check_groups or {}
+    groups = c.figures.check_groups
     for k, g in groups.items():
         if k == family or k.startswith(family + " ("):
             return g

@@ -384,7 +384,7 @@ def _torsion_f1(c) -> float | None:
 
 def _case_row(r: dict[str, Any]) -> list[str]:
     c = r["case"]
-    cars = (c.figures.cars or {}).values()
+    cars = c.figures.cars.values()
     lo = [x.wheel_Fz_min_N for x in cars if x.wheel_Fz_min_N is not None]
     hi = [x.wheel_Fz_max_N for x in cars if x.wheel_Fz_max_N is not None]
     tpk = cm.value(c, "midspan.w_z.t_dynamic_max")
