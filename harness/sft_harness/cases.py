@@ -58,6 +58,7 @@ class CaseData:
     error: str | None
     folder: Path
     figures: KeyFigures
+    wall_s: float | None = None   # the case's wall time as study.json recorded it
     #: the resolved configuration the case ran with (its config.toml; where the folder has
     #: none yet, the defaults without vehicles or trains: nothing the case did not set)
     config: Config = field(default_factory=Config)
@@ -228,7 +229,7 @@ def load_cases(folder: Path) -> tuple[StudyIndex, list[CaseData], studymod.Study
             status = "ok"
         cfg, length = read_case_config(cf / "config.toml")
         cd = CaseData(label=c.label, group=c.group or "", values=c.values or {}, status=status or "pending",
-                      error=c.error, folder=cf, figures=fig or KeyFigures(),
+                      error=c.error, folder=cf, figures=fig or KeyFigures(), wall_s=c.wall_s,
                       config=cfg or Config(vehicles={}, trains=[]), length_m=length, summary=_summary(cf / "summary.json"))
         cd.lc = identify_lc(cfg.tunnel if cfg is not None else None)
         cd.rigid = cd.config.tunnel.fmu == "rigid"

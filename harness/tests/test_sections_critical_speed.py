@@ -136,7 +136,7 @@ def test_reduced_section_has_its_figures_rows_and_physics(reduced):
     assert f["eq63_structural_m_s"] / f["eq63_m_s"] == pytest.approx(math.sqrt((m + ma) / m), rel=1e-9)
     # at 50 m/s the smeared foundation's midspan heave is the quasi-static modal closed form under the
     # four wheel loads (dynamic amplification below 3 %); the discrete supports within 10 % of it
-    qs = cs.closed_forms(by["boef-v50"])["quasi_static_modal"]
+    qs = cs.closed_forms(by["boef-v50"]).quasi_static_modal
     assert mid["boef-v50"] == pytest.approx(qs, rel=0.03)
     assert mid["boes-v50"] == pytest.approx(qs, rel=0.10)
     # the largest displacement at the critical speed lies in the right part of the tunnel, near the last monitor

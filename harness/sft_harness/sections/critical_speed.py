@@ -236,21 +236,51 @@ def masses(c) -> dict[str, float | None]:
     return {"structural": m, "wet": None if m is None or ma is None else m + ma}
 
 
-def closed_forms(c) -> dict[str, Any]:
+@dataclasses.dataclass
+class CriticalSpeeds:
+    """Eqs. 6.2 and 6.3 with one mass per length m: the lowest mode's speed and its mode
+    number, and Graff's speed of the infinite beam."""
+
+    m: float
+    eq62_n: int
+    eq62_min: float
+    eq63: float
+
+
+@dataclasses.dataclass
+class ClosedForms:
+    """A case's closed forms from its calculated parameters: the foundation (EI, k_f, Sato's
+    K_v), the critical speeds with the tube's mass with and without the water it carries
+    along (None where a parameter is missing), the quasi-static midspan heave."""
+
+    EI: float | None
+    kf: float | None
+    Kv: float | None
+    wet: CriticalSpeeds | None = None            # m + added mass (the model's heave modes)
+    structural: CriticalSpeeds | None = None     # the structural m (the thesis')
+    quasi_static_modal: float | None = None
+    quasi_static_infinite: float | None = None
+
+    def speeds(self, mass: str) -> CriticalSpeeds | None:
+        """The critical speeds with the "wet" or the "structural" mass."""
+        return self.wet if mass == "wet" else self.structural
+
+
+def closed_forms(c) -> ClosedForms:
     """Eqs. 6.2 and 6.3 and the quasi-static deflection from a case's calculated parameters."""
     EI, kf = calc(c, "section.EI"), calc(c, "foundation.kf_z")
-    out: dict[str, Any] = {"EI": EI, "kf": kf, "Kv": calc(c, "foundation.sato_Kv_z")}
+    out = ClosedForms(EI=EI, kf=kf, Kv=calc(c, "foundation.sato_Kv_z"))
     L = length(c)
     for key, m in masses(c).items():
         if None in (EI, kf, m):
             continue
         n, v = vcr_lowest_mode(L, EI, m, kf)
-        out[key] = {"m": m, "eq62_n": n, "eq62_min": v, "eq63": vcr_graff(kf, EI, m)}
+        setattr(out, key, CriticalSpeeds(m=m, eq62_n=n, eq62_min=v, eq63=vcr_graff(kf, EI, m)))
     P = wheel_load(c)
     if None not in (EI, kf, P):
         off = wheel_offsets(c)
-        out["quasi_static_modal"] = quasi_static_max(L / 2, off, P, L, EI, kf, n_modes(c))
-        out["quasi_static_infinite"] = static_infinite(np.array(off) - (max(off) / 2), P, kf, EI)
+        out.quasi_static_modal = quasi_static_max(L / 2, off, P, L, EI, kf, n_modes(c))
+        out.quasi_static_infinite = static_infinite(np.array(off) - (max(off) / 2), P, kf, EI)
     return out
 
 
@@ -344,7 +374,7 @@ class Sweep:
 
     key: tuple
     cases: list                                  # sorted by speed
-    closed: dict[str, Any]
+    closed: ClosedForms
     peak_mid: tuple[float, float, int] | None    # (speed, heave, index of the largest sample)
     peak_env: tuple[float, float, int] | None
     band: tuple[float, float] | None             # speeds within 2 % of the largest midspan sample
@@ -454,19 +484,19 @@ def fig_eq62(main: Sweep, path: Path) -> Path | None:
     """Fig. 6.2: eq. 6.2 per mode with both masses, eq. 6.3, the design speeds, the
     simulated peak."""
     cf = main.closed
-    if "structural" not in cf or "wet" not in cf:
+    if cf.structural is None or cf.wet is None:
         return None
     L = length(main.cases[0])
-    n_max = max(20, 2 * cf["structural"]["eq62_n"])
+    n_max = max(20, 2 * cf.structural.eq62_n)
     n = np.arange(1, n_max + 1)
     plt = cm.plt()
     fig, ax = plt.subplots(figsize=(7.6, 4.6))
     for i, (key, mk, lab) in enumerate((("structural", "o", "structural m (the thesis' m)"),
                                         ("wet", "s", "m + added mass (the model's heave modes)"))):
-        d = cf[key]
-        ax.plot(n, vcr_modes(L, cf["EI"], d["m"], cf["kf"], n_max), marker=mk, ms=4, lw=1.0, color=f"C{i}",
-                label=f"eq. 6.2, {lab}: lowest {d['eq62_min']:.0f} m/s (n = {d['eq62_n']})")
-        ax.axhline(d["eq63"], ls=":", lw=1.2, color=f"C{i}", label=f"eq. 6.3 (Graff), same m: {d['eq63']:.0f} m/s")
+        d = cf.speeds(key)
+        ax.plot(n, vcr_modes(L, cf.EI, d.m, cf.kf, n_max), marker=mk, ms=4, lw=1.0, color=f"C{i}",
+                label=f"eq. 6.2, {lab}: lowest {d.eq62_min:.0f} m/s (n = {d.eq62_n})")
+        ax.axhline(d.eq63, ls=":", lw=1.2, color=f"C{i}", label=f"eq. 6.3 (Graff), same m: {d.eq63:.0f} m/s")
     for v in THESIS["design_speeds"]:
         ax.axhline(v, color="0.3", lw=1.0, ls="-.")
         ax.text(n_max, v, f"design speed {v:g} m/s ", va="bottom", ha="right", fontsize=7)
@@ -479,8 +509,8 @@ def fig_eq62(main: Sweep, path: Path) -> Path | None:
     ax.set_xticks(n[::2] if n_max > 12 else n)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, framealpha=0.9, loc="upper left")
-    ax.set_title(f"Eq. 6.2 per mode (thesis Fig. 6.2): L = {L:g} m, EI = {cf['EI']:.3g} N m²,"
-                 f" k_f = {cf['kf']:.3g} N/m²",
+    ax.set_title(f"Eq. 6.2 per mode (thesis Fig. 6.2): L = {L:g} m, EI = {cf.EI:.3g} N m²,"
+                 f" k_f = {cf.kf:.3g} N/m²",
                  fontsize=9)
     fig.tight_layout()
     return cm.save(fig, path)
@@ -493,17 +523,17 @@ def _marks(sweep_of, thesis: bool = True, quasi_static: bool = True):
         sw = sweep_of(members)
         if sw is None:
             return
-        wet, st = sw.closed.get("wet") or {}, sw.closed.get("structural") or {}
+        wet, st = sw.closed.wet, sw.closed.structural
         if sw.resolved:
             _vline(ax, sw.peak_mid[0], f"simulated critical speed ({sw.key[0]}): {sw.peak_mid[0]:.0f} m/s", color="C3",
                    ls="-", alpha=0.6)
-        _vline(ax, wet.get("eq62_min"), f"eq. 6.2 lowest mode (n = {wet.get('eq62_n')}), m + m_a", color="C2",
+        _vline(ax, wet and wet.eq62_min, f"eq. 6.2 lowest mode (n = {wet and wet.eq62_n}), m + m_a", color="C2",
                ls="--")
-        _vline(ax, wet.get("eq63"), "eq. 6.3, m + m_a", color="C4", ls=":")
-        _vline(ax, st.get("eq63"), "eq. 6.3, structural m", color="C5", ls=":")
+        _vline(ax, wet and wet.eq63, "eq. 6.3, m + m_a", color="C4", ls=":")
+        _vline(ax, st and st.eq63, "eq. 6.3, structural m", color="C5", ls=":")
         if thesis:
             _vline(ax, THESIS["v_cr"], "thesis ~300 m/s", color="0.6", ls="-.")
-        qs = sw.closed.get("quasi_static_modal")
+        qs = sw.closed.quasi_static_modal
         if quasi_static and qs:
             ax.axhline(qs * 1e3, color="0.4", lw=0.8, ls="--", label="quasi-static under the car (smeared, modal)")
     return marks
@@ -547,9 +577,9 @@ def fig_spacing(sps: list[Sweep], path: Path) -> Path | None:
     ref = [s for s in pts if s.key[0] == "BOES"] or pts
     hs = [2 * s.key[2] for s in ref]
     for key, col, lab in (("wet", "C2", "m + m_a"), ("structural", "C5", "structural m")):
-        if all(key in s.closed for s in ref):
-            ax.plot(hs, [s.closed[key]["eq63"] for s in ref], ls=":", color=col, marker="^", label=f"eq. 6.3, {lab}")
-            ax.plot(hs, [s.closed[key]["eq62_min"] for s in ref], ls="--", color=col, marker="v",
+        if all(s.closed.speeds(key) is not None for s in ref):
+            ax.plot(hs, [s.closed.speeds(key).eq63 for s in ref], ls=":", color=col, marker="^", label=f"eq. 6.3, {lab}")
+            ax.plot(hs, [s.closed.speeds(key).eq62_min for s in ref], ls="--", color=col, marker="v",
                     label=f"eq. 6.2 lowest mode, {lab}")
     ax.plot([THESIS["spacing_fig65"]], [THESIS["v_cr"]], marker="*", ms=12, color="0.5", ls="none",
             label="thesis: ~300 m/s at s = 100 m (Figs. 6.3, 6.5)")
@@ -751,18 +781,18 @@ def _sweep_table(sw: dict[tuple, Sweep], main: Sweep):
               "eq. 6.2 lowest / eq. 6.3, structural m [m/s]"]
     rows = []
     for s in sorted(sw.values(), key=lambda s: (s is not main, s.key)):
-        cf, wet, st = s.closed, s.closed.get("wet") or {}, s.closed.get("structural") or {}
-        qs = cf.get("quasi_static_modal")
+        cf, wet, st = s.closed, s.closed.wet, s.closed.structural
+        qs = cf.quasi_static_modal
         pk = s.peak_mid if s.resolved else None
-        rows.append([s.name, _f(cf.get("Kv"), ".3g"), _f(cf.get("kf"), ".4g"),
+        rows.append([s.name, _f(cf.Kv, ".3g"), _f(cf.kf, ".4g"),
                      f"{len(s.cases)} ({speed(s.cases[0]):g}-{speed(s.cases[-1]):g})",
                      _f(pk[0], ".0f") if pk else "not resolved",
                      f"{s.band[0]:.0f}-{s.band[1]:.0f}" if s.band and pk else "-",
                      _mm(s.peak_mid[1] if s.peak_mid else None), _mm(qs),
                      _f(s.peak_mid[1] / qs if s.peak_mid and qs else None, ".2f"),
                      _f(s.peak_env[0] if s.peak_env else None, ".0f"),
-                     f"{_f(wet.get('eq62_min'), '.0f')} ({wet.get('eq62_n', '-')})", _f(wet.get("eq63"), ".0f"),
-                     f"{_f(st.get('eq62_min'), '.0f')} / {_f(st.get('eq63'), '.0f')}"])
+                     f"{_f(wet and wet.eq62_min, '.0f')} ({wet.eq62_n if wet else '-'})", _f(wet and wet.eq63, ".0f"),
+                     f"{_f(st and st.eq62_min, '.0f')} / {_f(st and st.eq63, '.0f')}"])
     return ("Critical speed per sweep", header, rows)
 
 
@@ -813,30 +843,30 @@ def _row_critical_speed(main: Sweep, vu: float | None) -> list[str] | None:
             (f" from {vu:.0f} m/s (undamped) down to {v:.0f} m/s: see the damping row" if vu else "") + "."]
 
 
-def _row_eq62(main: Sweep, v: float | None, wet: dict, st: dict) -> list[str]:
+def _row_eq62(main: Sweep, v: float | None, wet: CriticalSpeeds, st: CriticalSpeeds) -> list[str]:
     """Eq. 6.2's lowest mode with both masses against the simulated critical speed."""
     return ["lowest critical speed of eq. 6.2 over the modes (Fig. 6.2)",
             "'in line with' the simulated ~300 m/s (Section 6.2)",
-            f"{wet['eq62_min']:.0f} m/s (mode n = {wet['eq62_n']}) with m + m_a = {wet['m']:.4g} kg/m;"
-            f" {st['eq62_min']:.0f} m/s (n = {st['eq62_n']}) with the structural m = {st['m']:.4g} kg/m",
-            f"{cm.pct(wet['eq62_min'], THESIS['v_cr'])} (m + m_a), {cm.pct(st['eq62_min'], THESIS['v_cr'])}"
-            " (structural m) from 300 m/s" + (f"; the simulated peak is {cm.pct(v, wet['eq62_min'])} from"
+            f"{wet.eq62_min:.0f} m/s (mode n = {wet.eq62_n}) with m + m_a = {wet.m:.4g} kg/m;"
+            f" {st.eq62_min:.0f} m/s (n = {st.eq62_n}) with the structural m = {st.m:.4g} kg/m",
+            f"{cm.pct(wet.eq62_min, THESIS['v_cr'])} (m + m_a), {cm.pct(st.eq62_min, THESIS['v_cr'])}"
+            " (structural m) from 300 m/s" + (f"; the simulated peak is {cm.pct(v, wet.eq62_min)} from"
                                               " eq. 6.2 with m + m_a" if v else ""),
             "in line only with the added mass included: eq. 6.2 equates the load's passage frequency"
             " n π V / L with the natural frequencies, and the heave modes carry m + m_a (Section 2.4.4; the"
             " model's wet frequencies, Table 5.5). With the structural mass alone (the thesis' m as"
-            f" printed) the lowest speed is {cm.pct(st['eq62_min'], wet['eq62_min'])} higher, far from"
+            f" printed) the lowest speed is {cm.pct(st.eq62_min, wet.eq62_min)} higher, far from"
             " any simulated peak: the thesis' Fig. 6.2 is in line with its 300 m/s only with the wet mass,"
             " as its wet natural frequencies (Table 5.5, eq. 4.9) carry it."]
 
 
-def _row_design_speeds(main: Sweep, wet: dict) -> list[str]:
+def _row_design_speeds(main: Sweep, wet: CriticalSpeeds) -> list[str]:
     at100 = main.value_at(100.0)
-    qs = main.closed.get("quasi_static_modal")
+    qs = main.closed.quasi_static_modal
     return ["design speeds against the critical speeds of eq. 6.2 (Fig. 6.2)",
             "V_cr,n always above the design speed: no resonance expected (Section 6.2)",
-            f"lowest V_cr,n {wet['eq62_min']:.0f} m/s = {wet['eq62_min'] / 100.0:.1f} x 100 m/s"
-            f" ({wet['eq62_min'] / 50.0:.1f} x 50 m/s)" +
+            f"lowest V_cr,n {wet.eq62_min:.0f} m/s = {wet.eq62_min / 100.0:.1f} x 100 m/s"
+            f" ({wet.eq62_min / 50.0:.1f} x 50 m/s)" +
             (f"; simulated midspan heave at 100 m/s {at100 * 1e3:.3f} mm = {at100 / qs:.2f} x the"
              f" quasi-static {qs * 1e3:.3f} mm" + (f", {at100 / main.peak_mid[1] * 100:.0f} % of the peak"
                                                     if main.peak_mid else "") if at100 and qs else ""),
@@ -846,13 +876,13 @@ def _row_design_speeds(main: Sweep, wet: dict) -> list[str]:
             " the passage adds, and BOES against the smeared closed form), far below the resonant peak."]
 
 
-def _row_eq63(main: Sweep, v: float, wet: dict, st: dict) -> list[str]:
-    rw, rs = wet["eq63"] / v - 1, st["eq63"] / v - 1
-    lam = 2 * math.pi / critical_wavenumber(main.closed["kf"], main.closed["EI"])
+def _row_eq63(main: Sweep, v: float, wet: CriticalSpeeds, st: CriticalSpeeds) -> list[str]:
+    rw, rs = wet.eq63 / v - 1, st.eq63 / v - 1
+    lam = 2 * math.pi / critical_wavenumber(main.closed.kf, main.closed.EI)
     return ["eq. 6.3 (Graff, infinite beam) against the simulated critical speed",
             "'predicts a velocity which is 30 % higher than the corresponding simulation' (Section 6.2)",
-            f"{wet['eq63']:.0f} m/s with m + m_a ({rw * 100:+.0f} % from the simulated {v:.0f} m/s);"
-            f" {st['eq63']:.0f} m/s with the structural m ({rs * 100:+.0f} %)",
+            f"{wet.eq63:.0f} m/s with m + m_a ({rw * 100:+.0f} % from the simulated {v:.0f} m/s);"
+            f" {st.eq63:.0f} m/s with the structural m ({rs * 100:+.0f} %)",
             f"{rw * 100 - 30:+.0f} points (m + m_a), {rs * 100 - 30:+.0f} points (structural m)",
             "eq. 6.3 is eq. 6.2 minimised over a continuous wavenumber (k = (k_f/EI)^(1/4), a wavelength"
             f" of {lam:.0f} m): with the same m it lies at or just below eq. 6.2's lowest mode, so the"
@@ -882,10 +912,10 @@ def _row_boes_boef(main: Sweep, pairs) -> list[str]:
     """BOES against BOEF per spacing (Fig. 6.4): how far the curves and the critical speeds
     differ, and where K_v passes Sato's bound."""
     txt = "; ".join(f"s = {2 * h:g} m: critical speed BOES {_vcr_cell(a)} / BOEF {_vcr_cell(b)} m/s, BOEF"
-                    f" {g[0] * 100:+.0f} to {g[1] * 100:+.0f} % of BOES (K_v {_f(a.closed.get('Kv'), '.3f')})"
+                    f" {g[0] * 100:+.0f} to {g[1] * 100:+.0f} % of BOES (K_v {_f(a.closed.Kv, '.3f')})"
                     for h, a, b, g in pairs)
     worst = max(pairs, key=lambda p: max(abs(p[3][0]), abs(p[3][1])))
-    kv_over = [p for p in pairs if (p[1].closed.get("Kv") or 0) > THESIS["sato_Kv_max"]]
+    kv_over = [p for p in pairs if (p[1].closed.Kv or 0) > THESIS["sato_Kv_max"]]
     # the smeared foundation's share of the stations' stiffness: n stations, one every h, over L
     n_st = calc(main.cases[0], "cables.n_stations_calc")
     share = n_st * main.key[2] / main.key[1] if n_st else None
@@ -915,12 +945,12 @@ def _row_boes_boef(main: Sweep, pairs) -> list[str]:
 def _row_spacing(boes: list[Sweep]) -> list[str]:
     """The critical speed against the spacing (BOES, more than one spacing) beside eq. 6.3's scaling."""
     a, b = boes[0], boes[-1]
-    sim, g = b.peak_mid[0] / a.peak_mid[0], b.closed["wet"]["eq63"] / a.closed["wet"]["eq63"]
+    sim, g = b.peak_mid[0] / a.peak_mid[0], b.closed.wet.eq63 / a.closed.wet.eq63
     mono = all(x.peak_mid[0] > y.peak_mid[0] for x, y in zip(boes, boes[1:]))
     return ["critical speed against the cable spacing (Fig. 6.4, eq. 6.3)",
             "decreases as the spacing grows, following eq. 6.3 (Section 6.2)",
             ", ".join(f"s = {2 * s.key[2]:g} m: {s.peak_mid[0]:.0f} m/s"
-                      f" (eq. 6.3 {s.closed['wet']['eq63']:.0f})" for s in boes)
+                      f" (eq. 6.3 {s.closed.wet.eq63:.0f})" for s in boes)
             + f"; {2 * b.key[2]:g} m against {2 * a.key[2]:g} m: simulated x{sim:.3f},"
             f" eq. 6.3 x{g:.3f}", f"{cm.pct(sim, g)} on the ratio",
             ("agrees" if mono else "differs") + ": " + ("the critical speed falls monotonically with the"
@@ -953,7 +983,7 @@ def _row_modes(main: Sweep, s: Sweep, g: tuple[float, float]) -> list[str]:
             f"{cm.pct(s.peak_mid[0], main.peak_mid[0])} (speed), {cm.pct(s.peak_mid[1], main.peak_mid[1])}"
             " (peak)",
             "converged: the thesis' 10 modes resolve the critical wavelength"
-            f" ({2 * math.pi / critical_wavenumber(main.closed['kf'], main.closed['EI']):.0f} m; the"
+            f" ({2 * math.pi / critical_wavenumber(main.closed.kf, main.closed.EI):.0f} m; the"
             " 10th mode's is 200 m), so 30 modes change the curve by no more than shown."]
 
 
@@ -978,7 +1008,7 @@ def _row_undamped(main: Sweep, s: Sweep, g: tuple[float, float]) -> list[str]:
 
 
 def comparison(main: Sweep, sps: list[Sweep], lns: list[Sweep], var: dict[str, Sweep]) -> list[list[str]]:
-    wet, st = main.closed.get("wet") or {}, main.closed.get("structural") or {}
+    wet, st = main.closed.wet, main.closed.structural
     v = main.peak_mid[0] if main.resolved else None
     und = var.get("undamped")
     vu = und.peak_mid[0] if und is not None and und.resolved else None
@@ -990,7 +1020,7 @@ def comparison(main: Sweep, sps: list[Sweep], lns: list[Sweep], var: dict[str, S
     pairs = _boes_boef_pairs(sps)
     if pairs:
         rows.append(_row_boes_boef(main, pairs))
-    boes = [s for s in sps if s.key[0] == "BOES" and s.resolved and "wet" in s.closed]
+    boes = [s for s in sps if s.key[0] == "BOES" and s.resolved and s.closed.wet is not None]
     if len(boes) > 1:
         rows.append(_row_spacing(boes))
     if len(lns) > 1 and all(s.resolved for s in lns):
@@ -1055,8 +1085,8 @@ def _where_row(main: Sweep, und: Sweep | None) -> list[str]:
 
 def answers(main: Sweep, sps: list[Sweep], lns: list[Sweep], var: dict[str, Sweep]) -> list[str]:
     out = []
-    wet, st = main.closed.get("wet") or {}, main.closed.get("structural") or {}
-    qs = main.closed.get("quasi_static_modal")
+    wet, st = main.closed.wet, main.closed.structural
+    qs = main.closed.quasi_static_modal
     if main.resolved:
         v = main.peak_mid[0]
         out.append(f"**What is the critical speed?** The largest dynamic midspan heave under a moving load"
@@ -1066,8 +1096,8 @@ def answers(main: Sweep, sps: list[Sweep], lns: list[Sweep], var: dict[str, Swee
                    + f"; the peak is broad (within 2 % from {main.band[0]:.0f} to {main.band[1]:.0f} m/s; thesis:"
                    " ~300 m/s)" + (f", and without structural damping it lies at {var['undamped'].peak_mid[0]:.0f} m/s"
                                    if "undamped" in var and var["undamped"].resolved else "") + "."
-                   + (f" Eq. 6.2's lowest mode gives {wet['eq62_min']:.0f} m/s and eq. 6.3 {wet['eq63']:.0f} m/s with"
-                      f" the added mass, {st['eq62_min']:.0f} and {st['eq63']:.0f} m/s with the structural mass alone:"
+                   + (f" Eq. 6.2's lowest mode gives {wet.eq62_min:.0f} m/s and eq. 6.3 {wet.eq63:.0f} m/s with"
+                      f" the added mass, {st.eq62_min:.0f} and {st.eq63:.0f} m/s with the structural mass alone:"
                       " the closed forms locate the peak only when the water the tube carries along is counted."
                       if wet and st else ""))
         at100 = main.value_at(100.0)
@@ -1101,12 +1131,12 @@ def answers(main: Sweep, sps: list[Sweep], lns: list[Sweep], var: dict[str, Swee
 
 
 def findings(sw: dict[tuple, Sweep], main: Sweep) -> dict[str, Any]:
-    wet, st = main.closed.get("wet") or {}, main.closed.get("structural") or {}
+    wet, st = main.closed.wet, main.closed.structural
     out: dict[str, Any] = {"critical_speed_m_s": main.peak_mid[0] if main.resolved else None,
                            "critical_band_m_s": list(main.band) if main.band else None,
                            "peak_midspan_heave_m": main.peak_mid[1] if main.peak_mid else None,
-                           "eq62_lowest_m_s": wet.get("eq62_min"), "eq62_lowest_structural_m_s": st.get("eq62_min"),
-                           "eq63_m_s": wet.get("eq63"), "eq63_structural_m_s": st.get("eq63"),
+                           "eq62_lowest_m_s": wet and wet.eq62_min, "eq62_lowest_structural_m_s": st and st.eq62_min,
+                           "eq63_m_s": wet and wet.eq63, "eq63_structural_m_s": st and st.eq63,
                            "critical_speed_per_sweep_m_s": {s.name: s.peak_mid[0] for s in sw.values() if s.resolved}}
     if main.resolved:
         out["x_envelope_max_m"] = cm.value(main.peak_case, "profile.w_z.x_dynamic_max")

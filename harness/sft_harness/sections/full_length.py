@@ -16,7 +16,6 @@ import numpy as np
 
 from .base import Context, Section
 from . import common as cm
-from .. import study as studymod
 from ..thesis_claims import CLAIMS
 from .beyond import (F, TABLE_6_4_SINGLE, THESIS_HEAVE_OSC, THESIS_SWAY_OSC, calc, car_labels, midspan_amplitudes,
                      min_tension, steady_from, tunnel_length, wet_mass, with_values, worst_car)
@@ -31,12 +30,6 @@ Row = dict[str, Any]
 # --------------------------------------------------------------------------------------
 # The figures of every case
 # --------------------------------------------------------------------------------------
-
-
-def _wall_times(folder: Path) -> dict[str, float]:
-    """Each case's wall time (s) as study.json recorded it."""
-    sj = studymod._read_json(folder / "study.json") or {}
-    return {c["label"]: float(c["wall_s"]) for c in sj.get("cases", []) if c.get("wall_s") is not None}
 
 
 def _foundation(c, L: float) -> Row:
@@ -61,12 +54,11 @@ def _foundation(c, L: float) -> Row:
 def full_length_rows(ctx: Context) -> list[Row]:
     """Per case its cost, frequencies, foundation closed forms, midspan motion and worst car's
     comfort; sorted with the mode variants last, then by cars and length."""
-    walls = _wall_times(ctx.folder)
     out = []
     for c in ctx.ok:
         L = tunnel_length(c)
         d: Row = {"case": c, "L": L, "modes": int(c.tunnel_param("tunnel.n_modes_y", 10)),
-                  "cars": len(car_labels(c)), "wall": walls.get(c.label),
+                  "cars": len(car_labels(c)), "wall": None if c.wall_s is None else float(c.wall_s),
                   "sim_wall": cm._num(c.figures.sim_wall_s),
                   "duration": cm._num(c.figures.duration_s),
                   "realtime": cm._num(c.figures.realtime_ratio),
