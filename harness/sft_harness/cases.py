@@ -216,7 +216,7 @@ def _study(index: StudyIndex, folder: Path) -> studymod.Study:
 def load_cases(folder: Path) -> tuple[StudyIndex, list[CaseData], studymod.Study]:
     """The study index, its cases as the report reads them, and the study definition."""
     index = read_index(folder)
-    ss_from = float((index.report or {}).get("steady_state_from", 0.0))
+    ss_from = float(index.report_setting("steady_state_from", 0.0))
     st = _study(index, folder)
     out = []
     for c in index.cases:

@@ -16,7 +16,7 @@ thesis' questions, the whole comparison with the thesis, and every study's figur
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 from . import sections
 from .sections import overview
@@ -70,9 +70,9 @@ def checks_table(cases: list[CaseData]) -> tuple[list[str], list[list[str]]]:
     return ["check (worst over positions and methods)", "limit", "source", "result", "worst value", "not passed in"], rows
 
 
-def section_names(rep: Mapping[str, Any]) -> list[str]:
+def section_names(index: StudyIndex) -> list[str]:
     """The sections a study's [report] names (``section = "x"`` or ``["x", "y"]``)."""
-    names = rep.get("section", "load_cases")
+    names = index.report_setting("section", "load_cases")
     return [names] if isinstance(names, str) else list(names)
 
 
@@ -80,12 +80,11 @@ def build_study_sections(folder: Path) -> tuple[StudyIndex, list[CaseData], stud
                                                 list["sections.Section"], float]:
     """Read a study folder and build its sections (the load-case one and/or the study's own)."""
     sj, cases, st = load_cases(folder)
-    rep = sj.report or {}
-    t_from = float(rep.get("steady_state_from", 0.0))
-    ctx = sections.Context(folder=folder, figdir=folder / "figures", cases=cases, study=st, report=rep,
+    t_from = float(sj.report_setting("steady_state_from", 0.0))
+    ctx = sections.Context(folder=folder, figdir=folder / "figures", cases=cases, study=st, report=sj.report or {},
                            t_from=t_from)
     out = []
-    for name in section_names(rep):
+    for name in section_names(sj):
         out.append(sections.builder(name)(ctx))
     return sj, cases, st, out, t_from
 

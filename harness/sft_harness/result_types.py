@@ -485,6 +485,11 @@ class StudyIndex(Record):
     cases: list[CaseRecord]
     format_version: str = opt()
 
+    def report_setting(self, name: str, default: Any = None) -> Any:
+        """A setting of the study's [report] table (``section``, ``steady_state_from``,
+        ``panel_axis``), else `default`."""
+        return (self.report or {}).get(name, default)
+
 
 # --------------------------------------------------------------------------------------
 # From and to JSON objects (one generic codec for every type above)

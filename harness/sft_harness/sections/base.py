@@ -18,6 +18,10 @@ class Context:
     report: dict[str, Any]        # the study's [report] table
     t_from: float = 0.0           # steady state from (s)
 
+    def setting(self, name: str, default: Any = None) -> Any:
+        """A setting of the study's [report] table, else `default`."""
+        return self.report.get(name, default)
+
     @property
     def ok(self) -> list[Any]:
         return [c for c in self.cases if c.ok]

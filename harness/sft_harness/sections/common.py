@@ -83,7 +83,7 @@ def value(c, path: str) -> float | None:
 def _calculated(c, car: str | None = None, tunnel: bool = False) -> rt.CalculatedParameters:
     """The calculated parameters of the tunnel or of the car labelled `car` (summary.json)."""
     s = c.summary
-    part = None if s is None else s.tunnel if tunnel else (s.cars or {}).get(car)
+    part = None if s is None else s.tunnel if tunnel else s.cars.get(car)
     return (part.calculated if part is not None else None) or rt.CalculatedParameters()
 
 

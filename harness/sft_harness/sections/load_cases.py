@@ -812,7 +812,7 @@ def _comfort_at_speed(v: float, cs: list[CaseData], rigid: dict[float, CaseData]
 def build(ctx: Context) -> Section:
     """The load-case study's section (thesis Section 6.4 and the comparison it allows)."""
     cases, t_from = ctx.cases, ctx.t_from
-    panel_axis = ctx.report.get("panel_axis")
+    panel_axis = ctx.setting("panel_axis")
     figdir = ctx.figdir
     sec = Section(title="Load cases (thesis Section 6.4, Figs. 6.9-6.11, Tables 6.4, 7.3)")
     add = sec.figure
