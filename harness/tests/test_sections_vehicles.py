@@ -112,3 +112,26 @@ def test_train_physics(whole_train):
     ez = trainsec.envelope_comparison(single, train, "M_z")
     assert ey["max_diff_rel"] < 0.01
     assert ez["min_central_abs_mean"] > 0 and ez["min_central_train_higher"] > ez["n_central"] // 2
+
+
+def test_each_case_carries_its_configuration_typed(vehicles, tmp_path):
+    """cases.py reads each case's config.toml once into the harness' own Config: the
+    sections read its attributes and the FMU parameters through one accessor each, and
+    the first car's figures as attributes."""
+    from sft_harness import cases as casesmod
+    from sft_harness.config import Config, TrackSettings, Train
+    cases, _ = vehicles
+    irr, ml = cases["irregular-car-car_6dof-v100"], cases["smooth-car-moving_load-v100"]
+    assert isinstance(irr.config, Config) and isinstance(irr.config.track, TrackSettings)
+    assert irr.config.track.irregularity == "harmonic" and vm.rail(irr) == "harmonic"
+    assert ml.config.track.irregularity == "none"
+    assert isinstance(irr.train(), Train) and irr.train().car_length == 25.0
+    assert ml.vehicle_param("vehicle_model") == "moving_load" and vm.model(ml) == "moving_load"
+    assert irr.six_dof_car() and not ml.six_dof_car()
+    assert ml.tunnel_param("no.such.parameter", 1.5) == 1.5
+    assert irr.length_m == 1000.0 and cm.tunnel_length(irr) == 1000.0
+    assert irr.car.W_quality_az_centre == cm.value(irr, "car.W_quality_az_centre") is not None
+    # a case folder without (or with a damaged) config.toml: no configuration, no load case
+    assert casesmod.read_case_config(tmp_path / "config.toml") == (None, None)
+    (tmp_path / "config.toml").write_text("[tunnel\n")
+    assert casesmod.read_case_config(tmp_path / "config.toml") == (None, None)
