@@ -306,7 +306,7 @@ def _comparison_rows(h: float, t: float, items: list[tuple[Any, dict[str, Any]]]
         else "another direction is worse",
         "the thesis' choice is conservative. An oblique sea loads the tunnel with a wave running along it"
         " (wavenumber k cos beta): the bending stiffness resists it with EI (k cos beta)⁴, which is"
-        f" {((d60 or {}).get('closed') or {}).get('EI_kappa4_over_kf_y') or 0:.2g}"
+        f" {_closed(d60, 'EI_kappa4_over_kf_y') or 0:.2g}"
         " times the cables' sway stiffness at 60 deg; sway also loses sin beta of its load. The first mode's"
         " modal-force factor does not govern the midspan, which many modes carry (see the"
         " answers)."]
@@ -399,8 +399,13 @@ _FINDING_KEYS = ("w_y", "w_z", "w_y_ratio", "w_z_ratio", "a_y", "a_z", "W_comfor
                  "W_quality_az_centre", "n_mv")
 
 
+def _closed(d: dict[str, Any] | None, key: str) -> float | None:
+    """A closed form of a direction's row (None without the row or its closed forms)."""
+    cf = d["closed"] if d else None
+    return cf[key] if cf else None
+
+
 def _findings(rows: Rows) -> dict[str, Any]:
     return {f"H {h:g} m, T {t:g} s": {f"{d['direction']:g}": {k: d[k] for k in _FINDING_KEYS}
-                                      | {"closed_sway": (d["closed"] or {}).get("sway_beam"),
-                                         "closed_heave": (d["closed"] or {}).get("heave_beam")}
+                                      | {"closed_sway": _closed(d, "sway_beam"), "closed_heave": _closed(d, "heave_beam")}
                                       for _, d in items} for (h, t), items in rows.items()}

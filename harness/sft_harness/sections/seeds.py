@@ -112,7 +112,7 @@ class SeaGroup:
         return spread(self.values(key))
 
     def reg(self, key: str) -> float | None:
-        return (self.regular_metrics or {}).get(key)
+        return self.regular_metrics.get(key) if self.regular_metrics else None
 
     def n_above_regular(self, key: str) -> int:
         """How many seeds exceed the regular wave's value (0 without a regular-wave case)."""

@@ -517,7 +517,7 @@ def _row_trend(v: float, train, tq: dict[str, Any], tl: dict[str, Any] | None) -
     vals = [x for x in tq["values"] if x is not None]
     # "rising": the slope is positive and the last car is above the first by more than half the spread
     rising = tq["slope"] is not None and tq["slope"] > 0 and vals[-1] - vals[0] > 0.5 * (max(vals) - min(vals))
-    lat = [x for x in (tl or {}).get("values", []) if x is not None]
+    lat = [x for x in (tl["values"] if tl else []) if x is not None]
     return [f"comfort along the train (all {n} cars), LC8, {v:g} m/s",
             "the aim of Section 6.8: 'to understand if different level of comfort/discomfort is experienced"
             " by the passengers inside the different train cars'; Table 6.4 gives the first and last only"
@@ -653,13 +653,18 @@ def answers(prs, best, trends, env) -> list[str]:
     return out
 
 
+def _entry(d: dict[str, Any] | None, key: str) -> Any:
+    """One entry of a trend or envelope comparison (None where the speed has none)."""
+    return d[key] if d else None
+
+
 def findings(prs, best, trends, env) -> dict[str, Any]:
     return {"table64_speed": best,
             "single_ride_quality": {f"{v:g}": cm.value(s, "car.W_quality_az_centre") for v, s, _ in prs},
-            "car_spread_ride_quality": {f"{v:g}": (trends.get((v, "W_quality_az_centre")) or {}).get("spread")
+            "car_spread_ride_quality": {f"{v:g}": _entry(trends.get((v, "W_quality_az_centre")), "spread")
                                         for v, _, _ in prs},
             "envelope_max_diff": {f"{v:g}-{q}": e["max_diff_rel"] for (v, q), e in env.items()},
-            "Mz_central_sagging_increase_mean_Nm": {f"{v:g}": (env.get((v, "M_z")) or {}).get("min_central_abs_mean")
+            "Mz_central_sagging_increase_mean_Nm": {f"{v:g}": _entry(env.get((v, "M_z")), "min_central_abs_mean")
                                                     for v, _, _ in prs}}
 
 
