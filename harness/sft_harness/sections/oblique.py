@@ -17,7 +17,7 @@ import numpy as np
 
 from .base import Context, Section
 from . import common as cm
-from .beyond import (THESIS_SWAY_OSC, calc, car_speed, midspan_amplitudes, min_tension, params, sea_state,
+from .beyond import (THESIS_SWAY_OSC, calc, car_speed, midspan_amplitudes, min_tension, sea_state,
                      steady_from, tunnel_length, wet_mass, with_values)
 
 #: Smallest response relative to the beam sea at which the closed form is compared (below
@@ -44,7 +44,7 @@ def oblique_closed_forms(c, beta_deg: float) -> dict[str, float] | None:
     m = wet_mass(c)
     lam = calc(c, "morison.wavelength")
     kfy, kfz = calc(c, "foundation.kf_y"), calc(c, "foundation.kf_z")
-    T = float(params(c).get("waves.period", 8.0))
+    T = float(c.tunnel_param("waves.period", 8.0))
     if not (EI and m and lam and kfy and kfz):
         return None
     L = tunnel_length(c)
@@ -98,9 +98,9 @@ def _quiet_from(ctx: Context, c) -> float:
     """Start of the steady state without the cars: 5 s after the last car has left, where
     at least one wave period of record follows; otherwise steady_from. (The car's own dip
     of a few mm would mask the small responses of the oblique seas.)"""
-    ends = [w[1] for w in (v.window_s for v in (c.figures.cars or {}).values()) if w]
+    ends = [w[1] for w in (v.window_s for v in c.figures.cars.values()) if w]
     t_end = cm._num(c.figures.duration_s)
-    period = float(params(c).get("waves.period", 8.0))
+    period = float(c.tunnel_param("waves.period", 8.0))
     if ends and t_end is not None and max(ends) + 5.0 + period <= t_end:
         return max(max(ends) + 5.0, steady_from(ctx, c))
     return steady_from(ctx, c)
@@ -120,7 +120,7 @@ def oblique_rows(ctx: Context) -> Rows:
         if ty != 1:
             continue
         t0 = _quiet_from(ctx, c)
-        d: dict[str, Any] = {"direction": float(params(c).get("waves.direction_deg", 90.0)), "H": h, "T": t,
+        d: dict[str, Any] = {"direction": float(c.tunnel_param("waves.direction_deg", 90.0)), "H": h, "T": t,
                              "t0": t0}
         d.update(midspan_amplitudes(c, t0))
         for key in ("W_quality_az_centre", "W_comfort_lateral_ay_centre", "n_mv", "msdv_iso", "wf_rms_lateral"):
@@ -306,7 +306,7 @@ def _comparison_rows(h: float, t: float, items: list[tuple[Any, dict[str, Any]]]
         else "another direction is worse",
         "the thesis' choice is conservative. An oblique sea loads the tunnel with a wave running along it"
         " (wavenumber k cos beta): the bending stiffness resists it with EI (k cos beta)⁴, which is"
-        f" {((d60 or {}).get('closed') or {}).get('EI_kappa4_over_kf_y') or 0:.2g}"
+        f" {_closed(d60, 'EI_kappa4_over_kf_y') or 0:.2g}"
         " times the cables' sway stiffness at 60 deg; sway also loses sin beta of its load. The first mode's"
         " modal-force factor does not govern the midspan, which many modes carry (see the"
         " answers)."]
@@ -399,8 +399,13 @@ _FINDING_KEYS = ("w_y", "w_z", "w_y_ratio", "w_z_ratio", "a_y", "a_z", "W_comfor
                  "W_quality_az_centre", "n_mv")
 
 
+def _closed(d: dict[str, Any] | None, key: str) -> float | None:
+    """A closed form of a direction's row (None without the row or its closed forms)."""
+    cf = d["closed"] if d else None
+    return cf[key] if cf else None
+
+
 def _findings(rows: Rows) -> dict[str, Any]:
     return {f"H {h:g} m, T {t:g} s": {f"{d['direction']:g}": {k: d[k] for k in _FINDING_KEYS}
-                                      | {"closed_sway": (d["closed"] or {}).get("sway_beam"),
-                                         "closed_heave": (d["closed"] or {}).get("heave_beam")}
+                                      | {"closed_sway": _closed(d, "sway_beam"), "closed_heave": _closed(d, "heave_beam")}
                                       for _, d in items} for (h, t), items in rows.items()}
