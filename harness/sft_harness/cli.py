@@ -20,6 +20,7 @@ examples:
   sft study run load_cases              the default study: Table 6.1's load cases at 50 and 100 m/s, with its report
   sft study run smoke --jobs 2          a two-case study (quick check of the machinery)
   sft report results/load_cases         (re)write a study's report.md and report.html
+  sft regress BASELINE CANDIDATE        compare two study folders figure by figure (exit 1: a regression)
   sft package                           build and package dist/SftTrainCar.fmu and dist/SftTunnel.fmu
   sft export-ssp lc8 lc8.ssp            the configured system as an SSP 1.0 package (docs/interop.md)
 """
@@ -301,6 +302,72 @@ def _study_parser(sub, fmt) -> None:
     ls.set_defaults(func=_study_list)
 
 
+REGRESS_EXAMPLES = """
+examples:
+  sft regress results/baseline/load_cases results/load_cases
+                                 every case's key figures against the baseline's
+  sft regress base/ cand/ --series --all
+                                 ... and every recorded channel; print every row
+  sft regress base/ cand/ --tolerances tol.toml --json regress.json
+  sft regress results/lc8-a results/lc8-b
+                                 two run folders (summary.json) instead of two studies
+
+A tolerance file (docs/studies.md, "Regression runs"):
+
+  [defaults]                     # every figure and channel without its own
+  rel = 1e-9
+  abs = 1e-12
+  [figures]                      # by pattern; the first that matches applies
+  "midspan.*" = { rel = 1e-6 }
+  "cars.*.W_*" = { abs = 1e-4 }
+  [series]
+  "tunnel:monitor[*].a_*" = { rel = 1e-6, abs = 1e-9 }
+
+Wall-clock figures (sim_wall_s, realtime_ratio, ...) are ignored. Exit status: 0 no
+regression, 1 a regression, 2 input that cannot be read.
+"""
+
+
+def _regress(a: argparse.Namespace) -> int:
+    from . import regress
+    from .results import atomic_write, write_error_of
+
+    try:
+        cmp = regress.compare(a.baseline, a.candidate, regress.load_tolerances(a.tolerances), series=a.series)
+    except regress.RegressError as e:
+        print(f"sft regress: {e}", file=sys.stderr)
+        return 2
+    text = regress.table(cmp, all_rows=a.all)
+    if text:
+        print(text)
+    print(regress.verdict(cmp))
+    if a.json:
+        try:
+            atomic_write(a.json, regress.to_json(cmp))
+        except OSError as e:  # WriteError is one
+            print(f"sft regress: {write_error_of(a.json, e)}", file=sys.stderr)
+            return 2
+    return 1 if cmp.regressed else 0
+
+
+def _regress_parser(sub, fmt) -> None:
+    g = sub.add_parser("regress", help="compare two study (or run) folders: exit 1 on a regression",
+                       description="Compare a candidate study folder with a baseline one case by case (matched by"
+                                   " label): cases missing on either side, failed cases, and every key figure"
+                                   " (baseline, candidate, abs and rel difference, tolerance, verdict); with"
+                                   " --series also every recorded channel by its largest difference. Prints"
+                                   " the differences beyond tolerance and a one-line verdict.",
+                       epilog=REGRESS_EXAMPLES, formatter_class=fmt)
+    g.add_argument("baseline", type=Path, help="the baseline: a study folder (study.json) or a run folder (summary.json)")
+    g.add_argument("candidate", type=Path, help="the candidate, of the same kind")
+    g.add_argument("--tolerances", type=Path, default=None, metavar="FILE",
+                   help="a TOML file of tolerances (default: rel 1e-9 + abs 1e-12 for every figure)")
+    g.add_argument("--series", action="store_true", help="also compare every case's time series channel by channel")
+    g.add_argument("--all", action="store_true", help="print every row, not only the regressions")
+    g.add_argument("--json", type=Path, default=None, metavar="OUT", help="write the comparison as JSON to OUT")
+    g.set_defaults(func=_regress)
+
+
 def _package(a: argparse.Namespace) -> int:
     from . import packaging
 
@@ -394,6 +461,8 @@ def parser() -> argparse.ArgumentParser:
                         epilog="examples:\n  sft report results/load_cases\n  sft report results/load_cases --embed",
                         formatter_class=fmt)
     _report_arguments(rp)
+
+    _regress_parser(sub, fmt)
 
     x = sub.add_parser("export-ssp", help="write the configured system as an SSP 1.0 package",
                        description="Write what `sft run CONFIG` couples as an SSP 1.0 package for other"
