@@ -371,13 +371,15 @@ def verdict(cmp: Comparison) -> str:
     """One line: regression or not, with the counts."""
     reg = cmp.regressions
     cases = {r.case for r in reg}
-    figures = sum(1 for r in cmp.rows if r.item != "case")
+    channels = sum(1 for r in cmp.rows if r.item.startswith("series:"))
+    figures = sum(1 for r in cmp.rows if r.item != "case") - channels
     missing = sum(1 for r in reg if r.item == "case" and r.verdict in (MISSING_B, MISSING_C))
     failed = sum(1 for r in cmp.rows if r.item == "case" and r.verdict in (FAILED, FAILED_BOTH, BASELINE_FAILED))
-    counts = (f"{figures} figures compared in {cmp.cases} cases, {missing} cases missing, {failed} failed,"
-              f" {cmp.ignored} wall-clock figures ignored; tolerances: {cmp.tolerances}")
+    counts = (f"{figures} figures" + (f" and {channels} channels" if channels else "") + f" compared in {cmp.cases} cases, {missing} cases missing, {failed} failed,"
+              f" {cmp.ignored} ignored (wall clock, checks_failed text); tolerances: {cmp.tolerances}")
     if reg:
-        return f"REGRESSION: {len(reg)} differences in {len(cases)} of {cmp.cases} cases ({counts})"
+        return (f"REGRESSION: {len(reg)} row{'s' if len(reg) != 1 else ''} beyond tolerance, changed, missing or"
+                f" failed in {len(cases)} of {cmp.cases} cases ({counts})")
     return f"no regression ({counts})"
 
 

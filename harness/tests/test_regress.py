@@ -88,7 +88,7 @@ def test_identical_copy_passes(capsys, baseline, candidate):
     code, out, err = _regress(capsys, baseline, candidate)
     assert code == 0, out + err
     assert out.startswith("no regression (") and "2 cases" in out and "0 cases missing" in out
-    assert " 0 failed" in out and "wall-clock figures ignored" in out
+    assert " 0 failed" in out and "ignored (wall clock" in out
     # every row is printed with --all, each passing
     code, out, _ = _regress(capsys, baseline, candidate, "--all")
     assert code == 0 and ".".join(FIGURE) in out and "beyond tolerance" not in out
@@ -99,9 +99,9 @@ def test_planted_change_of_1e6_relative_is_a_regression(capsys, baseline, candid
     label, value = _plant_figure(candidate, 1e-6)
     code, out, err = _regress(capsys, baseline, candidate, "--json", tmp_path / "r.json")
     assert code == 1, out + err
-    rows = [line for line in out.splitlines() if "beyond tolerance" in line]
+    rows = [line for line in out.splitlines() if line.endswith("beyond tolerance")]
     assert len(rows) == 1 and label in rows[0] and ".".join(FIGURE) in rows[0], out
-    assert out.splitlines()[-1].startswith("REGRESSION: 1 differences in 1 of 2 cases")
+    assert out.splitlines()[-1].startswith("REGRESSION: 1 row beyond tolerance, changed, missing or failed in 1 of 2 cases")
     data = json.loads((tmp_path / "r.json").read_text())
     bad = [r for r in data["rows"] if r["regression"]]
     assert data["regression"] is True and len(bad) == 1
@@ -168,7 +168,7 @@ def test_series_finds_a_planted_change_in_one_channel(capsys, baseline, candidat
     assert _regress(capsys, baseline, candidate)[0] == 0
     code, out, err = _regress(capsys, baseline, candidate, "--series")
     assert code == 1, out + err
-    rows = [line for line in out.splitlines() if "beyond tolerance" in line]
+    rows = [line for line in out.splitlines() if line.endswith("beyond tolerance")]
     assert len(rows) == 1 and "h4.5" in rows[0] and f"series:{channel}" in rows[0], out
     # every other channel of both cases was compared, and passed
     code, out, _ = _regress(capsys, baseline, baseline, "--series", "--all")
