@@ -162,17 +162,18 @@ def _read_folder(folder: Path) -> tuple[str, dict[str, Side]]:
     folder = Path(folder)
     if not folder.is_dir():
         raise RegressError(f"{folder}: no such folder")
+    kind = "study" if (folder / "study.json").exists() else "run" if (folder / "summary.json").exists() else None
+    if kind is None:
+        raise RegressError(f"{folder}: neither a study folder (study.json) nor a run folder (summary.json)")
     try:
-        if (folder / "study.json").exists():
+        if kind == "study":
             _, cases, _ = cases_mod.load_cases(folder)
-            return "study", {c.label: Side(c.label, c.status, c.error, c.figures, c.folder) for c in cases}
-        if (folder / "summary.json").exists():
-            s = read_summary(folder / "summary.json")
-            fig = key_figures(study_summary.case_figures(folder), f"{folder}: key figures")
-            return "run", {s.run.name: Side(s.run.name, s.run.status, s.run.error, fig, folder)}
+            return kind, {c.label: Side(c.label, c.status, c.error, c.figures, c.folder) for c in cases}
+        s = read_summary(folder / "summary.json")
+        fig = key_figures(study_summary.case_figures(folder), f"{folder}: key figures")
+        return kind, {s.run.name: Side(s.run.name, s.run.status, s.run.error, fig, folder)}
     except (FormatError, OSError, ValueError) as e:  # a damaged or newer file (json errors are ValueErrors)
-        raise RegressError(f"{folder}: cannot read it: {e}") from None
-    raise RegressError(f"{folder}: neither a study folder (study.json) nor a run folder (summary.json)")
+        raise RegressError(f"{folder}: cannot read its {kind}.json (or a case of it): {e}") from None
 
 
 def read_sides(baseline: Path, candidate: Path) -> list[tuple[str, Side | None, Side | None]]:
@@ -261,9 +262,11 @@ def _figure_rows(case: str, fb: KeyFigures, fc: KeyFigures, tols: Tolerances) ->
 
 
 def _channels(side: Side) -> dict[str, Any]:
+    from scipy.io.matlab import MatReadError
+
     try:
         return study_summary.load_channels(side.folder)
-    except (OSError, ValueError, KeyError) as e:
+    except (OSError, ValueError, KeyError, MatReadError) as e:
         raise RegressError(f"{side.folder}: cannot read its time series: {e}") from None
 
 

@@ -178,8 +178,10 @@ def test_series_finds_a_planted_change_in_one_channel(capsys, baseline, candidat
 @needs_tunnel
 def test_unreadable_input_exits_2_with_one_line(capsys, baseline, candidate, tmp_path):
     (candidate / "study.json").write_text((candidate / "study.json").read_text()[:200])
-    for argv in ((baseline, candidate), (baseline, tmp_path / "nowhere"), (baseline, tmp_path),
-                 (baseline, baseline / "cases" / "h3")):
+    run = shutil.copytree(baseline / "cases" / "h3", tmp_path / "h3")
+    (run / "timeseries.mat").write_bytes((run / "timeseries.mat").read_bytes()[:300])
+    for argv in ((baseline, candidate), (baseline, tmp_path / "nowhere"), (baseline, tmp_path / "candidate" / "cases"),
+                 (baseline, baseline / "cases" / "h3"), (baseline / "cases" / "h3", run, "--series")):
         code, out, err = _regress(capsys, *argv)
         assert code == 2 and out == "" and len(err.splitlines()) == 1 and err.startswith("sft regress: "), err
 
