@@ -60,7 +60,7 @@ class Tolerance:
 @dataclass
 class Tolerances:
     """Default tolerance, per-figure and per-channel patterns (fnmatch; the first that
-    matches, in the file's order, applies), and the figures ignored."""
+    matches, in the file's order, applies), and the figures ignored (before any pattern)."""
 
     default: Tolerance = Tolerance(rel=1e-9, abs=1e-12)
     figures: list[tuple[str, Tolerance]] = field(default_factory=list)
@@ -75,11 +75,12 @@ class Tolerances:
         return self._match(name, self.series, ())
 
     def _match(self, name: str, patterns: list[tuple[str, Tolerance]], ignore: tuple[str, ...]) -> Tolerance:
+        # the ignore list first, so that a catch-all pattern ("*") does not compare the wall clock
+        if any(fnmatch.fnmatchcase(name, pat) for pat in ignore):
+            return Tolerance(self.default.rel, self.default.abs, ignore=True)
         for pat, tol in patterns:
             if fnmatch.fnmatchcase(name, pat):
                 return tol
-        if any(fnmatch.fnmatchcase(name, pat) for pat in ignore):
-            return Tolerance(self.default.rel, self.default.abs, ignore=True)
         return self.default
 
 

@@ -225,6 +225,9 @@ def test_tolerance_file_is_checked(tmp_path):
         f.write_text(text)
         with pytest.raises(regress.RegressError, match=key):
             regress.load_tolerances(f)
+    f.write_text('[figures]\n"*" = { rel = 1e-3 }\n')  # a catch-all does not compare the wall clock
+    assert regress.load_tolerances(f).figure("sim_wall_s").ignore
+    assert regress.load_tolerances(f).figure("duration_s") == regress.Tolerance(1e-3, 1e-12)
     assert regress.DEFAULT.figure("realtime_ratio").ignore and regress.DEFAULT.figure("cars.x.speed_m_s") == \
         regress.Tolerance(1e-9, 1e-12)
 
