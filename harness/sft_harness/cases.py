@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import tomllib
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -151,10 +152,14 @@ class CaseData:
 def read_case_config(path: Path) -> tuple[Config | None, float | None]:
     """A case's resolved configuration (config.toml, read as every configuration is:
     :func:`sft_harness.config.load_config`) and the tunnel length its run used; None where
-    the file is missing or damaged (the case did not get that far)."""
+    the file is missing (the case did not get that far) or refused (then said on stderr:
+    the report shows that case without its configuration, never silently)."""
+    if not path.exists():
+        return None, None
     try:
         cfg = load_config(path)
-    except ConfigError:
+    except ConfigError as e:
+        warnings.warn(f"{path}: {e}; the report shows this case without its configuration", stacklevel=2)
         return None, None
     return cfg, _resolved_length(path)
 
