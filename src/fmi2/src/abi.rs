@@ -59,14 +59,7 @@ pub const FMI2_TERMINATED: c_int = 3;
 /// The logger is variadic in C; we always call it with the format `"%s"`
 /// and the message as its one argument, so a `%` in a message is harmless.
 pub type Fmi2CallbackLogger = Option<
-    unsafe extern "C" fn(
-        Fmi2ComponentEnvironment,
-        Fmi2String,
-        c_int,
-        Fmi2String,
-        Fmi2String,
-        ...
-    ),
+    unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, c_int, Fmi2String, Fmi2String, ...),
 >;
 pub type Fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(size_t, size_t) -> *mut c_void>;
 pub type Fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(*mut c_void)>;

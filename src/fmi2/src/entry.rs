@@ -151,7 +151,9 @@ const MAX_COUNT: size_t = 1 << 24;
 
 fn check_count(n: size_t, what: &str) -> Result<(), ModelError> {
     if n > MAX_COUNT {
-        Err(ModelError::error(format!("{what} has a count of {n}, more than the {MAX_COUNT} this FMU accepts")))
+        Err(ModelError::error(format!(
+            "{what} has a count of {n}, more than the {MAX_COUNT} this FMU accepts"
+        )))
     } else {
         Ok(())
     }
@@ -162,7 +164,9 @@ unsafe fn slice<'a, T>(p: *const T, n: size_t, what: &str) -> Result<&'a [T], Mo
     if n == 0 {
         Ok(&[])
     } else if p.is_null() {
-        Err(ModelError::error(format!("{what} is NULL but its count is {n}")))
+        Err(ModelError::error(format!(
+            "{what} is NULL but its count is {n}"
+        )))
     } else {
         Ok(std::slice::from_raw_parts(p, n))
     }
@@ -173,7 +177,9 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: size_t, what: &str) -> Result<&'a mut [
     if n == 0 {
         Ok(&mut [])
     } else if p.is_null() {
-        Err(ModelError::error(format!("{what} is NULL but its count is {n}")))
+        Err(ModelError::error(format!(
+            "{what} is NULL but its count is {n}"
+        )))
     } else {
         Ok(std::slice::from_raw_parts_mut(p, n))
     }
@@ -191,7 +197,9 @@ fn resource_path(uri: &str) -> Result<PathBuf, String> {
     } else if let Some(i) = rest.find('/') {
         let host = &rest[..i];
         if !host.is_empty() && host != "localhost" {
-            return Err(format!("fmuResourceLocation '{uri}' names a remote host '{host}'"));
+            return Err(format!(
+                "fmuResourceLocation '{uri}' names a remote host '{host}'"
+            ));
         }
         rest[i..].to_string()
     } else {
@@ -372,14 +380,18 @@ pub unsafe fn setup_experiment<M: Model>(
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn enter_initialization_mode<M: Model>(c: Fmi2Component) -> c_int {
-    with_instance::<M>(c, Function::EnterInitializationMode, |i| i.enter_initialization_mode())
+    with_instance::<M>(c, Function::EnterInitializationMode, |i| {
+        i.enter_initialization_mode()
+    })
 }
 
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn exit_initialization_mode<M: Model>(c: Fmi2Component) -> c_int {
-    with_instance::<M>(c, Function::ExitInitializationMode, |i| i.exit_initialization_mode())
+    with_instance::<M>(c, Function::ExitInitializationMode, |i| {
+        i.exit_initialization_mode()
+    })
 }
 
 /// # Safety
@@ -399,7 +411,12 @@ pub unsafe fn reset<M: Model>(c: Fmi2Component) -> c_int {
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
-pub unsafe fn get_real<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, out: *mut f64) -> c_int {
+pub unsafe fn get_real<M: Model>(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: size_t,
+    out: *mut f64,
+) -> c_int {
     with_instance::<M>(c, Function::GetReal, |inst| {
         let vrs = slice(vr, n, "vr[]")?;
         let out = slice_mut(out, n, "value[]")?;
@@ -410,7 +427,12 @@ pub unsafe fn get_real<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, ou
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
-pub unsafe fn get_integer<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, out: *mut c_int) -> c_int {
+pub unsafe fn get_integer<M: Model>(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: size_t,
+    out: *mut c_int,
+) -> c_int {
     with_instance::<M>(c, Function::GetInteger, |inst| {
         let vrs = slice(vr, n, "vr[]")?;
         let out = slice_mut(out, n, "value[]")?;
@@ -421,7 +443,12 @@ pub unsafe fn get_integer<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t,
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
-pub unsafe fn get_boolean<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, out: *mut c_int) -> c_int {
+pub unsafe fn get_boolean<M: Model>(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: size_t,
+    out: *mut c_int,
+) -> c_int {
     with_instance::<M>(c, Function::GetBoolean, |inst| {
         let vrs = slice(vr, n, "vr[]")?;
         let out = slice_mut(out, n, "value[]")?;
@@ -437,7 +464,12 @@ pub unsafe fn get_boolean<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t,
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
-pub unsafe fn get_string<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, out: *mut Fmi2String) -> c_int {
+pub unsafe fn get_string<M: Model>(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: size_t,
+    out: *mut Fmi2String,
+) -> c_int {
     with_instance::<M>(c, Function::GetString, |inst| {
         let vrs = slice(vr, n, "vr[]")?;
         let out = slice_mut(out, n, "value[]")?;
@@ -450,7 +482,12 @@ pub unsafe fn get_string<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, 
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
-pub unsafe fn set_real<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, values: *const f64) -> c_int {
+pub unsafe fn set_real<M: Model>(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: size_t,
+    values: *const f64,
+) -> c_int {
     with_instance::<M>(c, Function::SetReal, |inst| {
         inst.set_values(slice(vr, n, "vr[]")?, slice(values, n, "value[]")?)
     })
@@ -459,7 +496,12 @@ pub unsafe fn set_real<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, va
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
-pub unsafe fn set_integer<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, values: *const c_int) -> c_int {
+pub unsafe fn set_integer<M: Model>(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: size_t,
+    values: *const c_int,
+) -> c_int {
     with_instance::<M>(c, Function::SetInteger, |inst| {
         inst.set_values(slice(vr, n, "vr[]")?, slice(values, n, "value[]")?)
     })
@@ -468,9 +510,17 @@ pub unsafe fn set_integer<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t,
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
-pub unsafe fn set_boolean<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, values: *const c_int) -> c_int {
+pub unsafe fn set_boolean<M: Model>(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: size_t,
+    values: *const c_int,
+) -> c_int {
     with_instance::<M>(c, Function::SetBoolean, |inst| {
-        let values: Vec<bool> = slice(values, n, "value[]")?.iter().map(|v| *v != 0).collect();
+        let values: Vec<bool> = slice(values, n, "value[]")?
+            .iter()
+            .map(|v| *v != 0)
+            .collect();
         inst.set_values(slice(vr, n, "vr[]")?, &values)
     })
 }
@@ -478,7 +528,12 @@ pub unsafe fn set_boolean<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t,
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
-pub unsafe fn set_string<M: Model>(c: Fmi2Component, vr: *const u32, n: size_t, values: *const Fmi2String) -> c_int {
+pub unsafe fn set_string<M: Model>(
+    c: Fmi2Component,
+    vr: *const u32,
+    n: size_t,
+    values: *const Fmi2String,
+) -> c_int {
     with_instance::<M>(c, Function::SetString, |inst| {
         let raw = slice(values, n, "value[]")?;
         let mut strings = Vec::with_capacity(n);
@@ -504,7 +559,9 @@ pub unsafe fn do_step<M: Model>(c: Fmi2Component, t: f64, h: f64, _no_prior: Fmi
 /// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn cancel_step<M: Model>(c: Fmi2Component) -> c_int {
     // Legal only while a step is in progress, which never happens here.
-    with_instance::<M>(c, Function::CancelStep, |_| refuse("no asynchronous step to cancel"))
+    with_instance::<M>(c, Function::CancelStep, |_| {
+        refuse("no asynchronous step to cancel")
+    })
 }
 
 fn register_state<M: Model>(owner: Fmi2Component, s: Snapshot<M>) -> Fmi2FmuState {
@@ -515,7 +572,11 @@ fn register_state<M: Model>(owner: Fmi2Component, s: Snapshot<M>) -> Fmi2FmuStat
 
 /// Put `s` where `*slot` says: into the existing FMU state it points to, or
 /// into a new one.
-unsafe fn store_state<M: Model>(c: Fmi2Component, slot: *mut Fmi2FmuState, s: Snapshot<M>) -> OpResult {
+unsafe fn store_state<M: Model>(
+    c: Fmi2Component,
+    slot: *mut Fmi2FmuState,
+    s: Snapshot<M>,
+) -> OpResult {
     if slot.is_null() {
         return refuse("FMUstate is NULL");
     }
@@ -534,7 +595,9 @@ unsafe fn snapshot_ref<'a, M: Model>(s: Fmi2FmuState) -> Result<&'a Snapshot<M>,
     if is_our_state::<M>(s) {
         Ok(&*(s as *const Snapshot<M>))
     } else {
-        Err(ModelError::error("FMUstate is not a live FMU state of this FMU"))
+        Err(ModelError::error(
+            "FMUstate is not a live FMU state of this FMU",
+        ))
     }
 }
 
@@ -542,14 +605,18 @@ unsafe fn snapshot_ref<'a, M: Model>(s: Fmi2FmuState) -> Result<&'a Snapshot<M>,
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, slot: *mut Fmi2FmuState) -> c_int {
-    with_instance::<M>(c, Function::GetFmuState, |inst| store_state::<M>(c, slot, inst.snapshot()))
+    with_instance::<M>(c, Function::GetFmuState, |inst| {
+        store_state::<M>(c, slot, inst.snapshot())
+    })
 }
 
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
 pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, s: Fmi2FmuState) -> c_int {
-    with_instance::<M>(c, Function::SetFmuState, |inst| inst.restore(snapshot_ref::<M>(s)?))
+    with_instance::<M>(c, Function::SetFmuState, |inst| {
+        inst.restore(snapshot_ref::<M>(s)?)
+    })
 }
 
 /// # Safety
@@ -577,7 +644,11 @@ pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, slot: *mut Fmi2FmuState
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: Fmi2Component, s: Fmi2FmuState, size: *mut size_t) -> c_int {
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: Fmi2Component,
+    s: Fmi2FmuState,
+    size: *mut size_t,
+) -> c_int {
     with_instance::<M>(c, Function::SerializedFmuStateSize, |_| {
         if size.is_null() {
             return refuse("size is NULL");
@@ -591,7 +662,12 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: Fmi2Component, s: Fmi2FmuSt
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
-pub unsafe fn serialize_fmu_state<M: Model>(c: Fmi2Component, s: Fmi2FmuState, out: *mut Fmi2Byte, size: size_t) -> c_int {
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: Fmi2Component,
+    s: Fmi2FmuState,
+    out: *mut Fmi2Byte,
+    size: size_t,
+) -> c_int {
     with_instance::<M>(c, Function::SerializeFmuState, |_| {
         let bytes = fmu_state::serialize(snapshot_ref::<M>(s)?).map_err(ModelError::error)?;
         if size != bytes.len() {
@@ -691,7 +767,11 @@ pub unsafe fn get_real_status<M: Model>(c: Fmi2Component, kind: c_int, value: *m
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
-pub unsafe fn get_integer_status<M: Model>(c: Fmi2Component, kind: c_int, value: *mut c_int) -> c_int {
+pub unsafe fn get_integer_status<M: Model>(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut c_int,
+) -> c_int {
     with_instance::<M>(c, Function::GetIntegerStatus, |_| {
         check_kind(kind)?;
         if value.is_null() {
@@ -704,7 +784,11 @@ pub unsafe fn get_integer_status<M: Model>(c: Fmi2Component, kind: c_int, value:
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
-pub unsafe fn get_boolean_status<M: Model>(c: Fmi2Component, kind: c_int, value: *mut c_int) -> c_int {
+pub unsafe fn get_boolean_status<M: Model>(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut c_int,
+) -> c_int {
     with_instance::<M>(c, Function::GetBooleanStatus, |_| {
         check_kind(kind)?;
         if value.is_null() {
@@ -724,7 +808,11 @@ pub unsafe fn get_boolean_status<M: Model>(c: Fmi2Component, kind: c_int, value:
 /// # Safety
 /// Called by the exported FMI function of the same name with the host's
 /// arguments as they are; see the module documentation, "Safety".
-pub unsafe fn get_string_status<M: Model>(c: Fmi2Component, kind: c_int, value: *mut Fmi2String) -> c_int {
+pub unsafe fn get_string_status<M: Model>(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2String,
+) -> c_int {
     with_instance::<M>(c, Function::GetStringStatus, |_| {
         check_kind(kind)?;
         if value.is_null() {
@@ -738,7 +826,9 @@ fn check_kind(kind: c_int) -> Result<(), ModelError> {
     if (FMI2_DO_STEP_STATUS..=FMI2_TERMINATED).contains(&kind) {
         Ok(())
     } else {
-        Err(ModelError::error(format!("fmi2StatusKind {kind} does not exist (0 to 3)")))
+        Err(ModelError::error(format!(
+            "fmi2StatusKind {kind} does not exist (0 to 3)"
+        )))
     }
 }
 
@@ -746,7 +836,9 @@ fn check_kind(kind: c_int) -> Result<(), ModelError> {
 fn not_available(kind: c_int, f: &str) -> OpResult {
     Err(ModelError {
         status: Status::Discard,
-        message: format!("status kind {kind} is not available through {f}: steps are never asynchronous"),
+        message: format!(
+            "status kind {kind} is not available through {f}: steps are never asynchronous"
+        ),
     })
 }
 

@@ -11,6 +11,7 @@ use crate::vehicle::{self, ParamError, RailInput, Vehicle, VehicleModel, Vehicle
 pub mod md {
     include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 }
+use md::names;
 use md::vars::*;
 
 #[derive(Clone, Serialize, Deserialize)]
@@ -79,8 +80,8 @@ fn parameters(s: &Store, t0: f64) -> Result<VehicleParams, ModelError> {
     };
     if s.boolean(SUSPENSION_DAMPING_FROM_RATIOS) {
         for (var, zeta) in [
-            (SUSPENSION_ZETA_S1_TARGET, "suspension.zeta_s1_target"),
-            (SUSPENSION_ZETA_S2_TARGET, "suspension.zeta_s2_target"),
+            (SUSPENSION_ZETA_S1_TARGET, names::SUSPENSION_ZETA_S1_TARGET),
+            (SUSPENSION_ZETA_S2_TARGET, names::SUSPENSION_ZETA_S2_TARGET),
         ] {
             if s.real(var) < 0.0 {
                 return Err(ModelError::invalid(zeta, format!("is {}; a damping ratio must be >= 0", Num(s.real(var)))));

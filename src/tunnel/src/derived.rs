@@ -19,6 +19,7 @@ use crate::params::*;
 use crate::sea::Sea;
 use crate::section::Section;
 use crate::support::{Support, SupportScratch};
+use crate::fmu::md::names;
 
 /// Models up to this many unknowns use dense matrices under `solver.linear_algebra = 0`.
 pub const DENSE_LIMIT: usize = 210;
@@ -192,22 +193,22 @@ fn check_section(section: &Section) -> Result<(), ParamError> {
     for (value, name, reason) in [
         (
             section.ei,
-            "section.bending_stiffness",
+            names::SECTION_BENDING_STIFFNESS,
             "EI is zero: give the moduli or an override > 0",
         ),
         (
             section.gj,
-            "section.torsional_stiffness",
+            names::SECTION_TORSIONAL_STIFFNESS,
             "GJ is zero: give the moduli or an override > 0",
         ),
         (
             section.mass,
-            "section.mass",
+            names::SECTION_MASS,
             "the mass per length is zero: give densities or an override > 0",
         ),
         (
             section.torsional_inertia,
-            "section.torsional_inertia",
+            names::SECTION_TORSIONAL_INERTIA,
             "the torsional mass moment is zero",
         ),
     ] {
@@ -372,7 +373,7 @@ fn static_equilibrium(
         set_support(d, stations, p, dense)?;
         let mut u = vec![0.0; d.lay.ntot];
         d.solve_static(&d.f_perm.clone(), &mut u, sc).map_err(|e| {
-            ParamError::new("cables.layout", format!("static equilibrium failed: {e}"))
+            ParamError::new(names::CABLES_LAYOUT, format!("static equilibrium failed: {e}"))
         })?;
         let last = it + 1 == iterations;
         for s in stations.iter_mut() {
@@ -405,7 +406,7 @@ fn set_support(
     d.support.add_diag(&lay, l, &mut d.kdiag);
     if d.kdiag.iter().any(|&k| not_positive(k)) {
         return Err(ParamError::new(
-            "cables.layout",
+            names::CABLES_LAYOUT,
             "the stiffness matrix is not positive definite",
         ));
     }
@@ -415,7 +416,7 @@ fn set_support(
         let kc = Csr::from_dense(&d.dense_k(lay.n));
         let ch = nalgebra::linalg::Cholesky::new(kc.to_dense()).ok_or_else(|| {
             ParamError::new(
-                "cables.layout",
+                names::CABLES_LAYOUT,
                 "the stiffness matrix is not positive definite (check the cable layout)",
             )
         })?;

@@ -9,6 +9,7 @@ use super::params::{static_wheel_load, ParamError, VehicleModel, VehicleParams};
 use super::rail::{HeldRail, PerWheel, RailInput, RateHistory, WheelMotion};
 use serde::{Deserialize, Serialize};
 use sft_track::Irregularity;
+use crate::fmu::md::names;
 
 /// `|lambda| dt` allowed for the fastest suspension eigenvalue: RK4 is stable up to 2.78
 /// on the real axis and 2.83 on the imaginary one; 2 keeps a margin.
@@ -183,11 +184,11 @@ impl Body {
         Ok(match p.model {
             VehicleModel::MovingLoad | VehicleModel::MovingMass => Body::Contacts,
             VehicleModel::SprungMass => Body::Sprung {
-                suspension: sprung_masses(p).ok_or_else(|| singular("sprung.k"))?,
+                suspension: sprung_masses(p).ok_or_else(|| singular(names::SPRUNG_K))?,
                 state: DofState::rest(),
             },
             VehicleModel::Car6Dof => Body::Car {
-                suspension: car_6dof(p).ok_or_else(|| singular("suspension.k_s1"))?,
+                suspension: car_6dof(p).ok_or_else(|| singular(names::SUSPENSION_K_S1))?,
                 state: DofState::rest(),
             },
         })
@@ -267,7 +268,7 @@ fn check_substep(p: &VehicleParams, body: &Body) -> Result<(), ParamError> {
     let rate = body.fastest_rate();
     if rate * p.max_substep > MAX_RATE_TIMES_SUBSTEP {
         return Err(ParamError::new(
-            "solver.max_substep",
+            names::SOLVER_MAX_SUBSTEP,
             format!(
                 "must be at most {:.3e} s, got {:.3e} s: the suspension's fastest eigenvalue is \
                  {rate:.4e} 1/s and RK4 needs |lambda| dt <= {MAX_RATE_TIMES_SUBSTEP}",
@@ -280,7 +281,7 @@ fn check_substep(p: &VehicleParams, body: &Body) -> Result<(), ParamError> {
         let omega = std::f64::consts::TAU * p.speed.abs() / wavelength;
         if omega * p.max_substep > MAX_IRREGULARITY_PHASE_PER_SUBSTEP {
             return Err(ParamError::new(
-                "solver.max_substep",
+                names::SOLVER_MAX_SUBSTEP,
                 format!(
                     "must be at most {:.3e} s, got {:.3e} s: the irregularity passes the wheels at \
                      {omega:.4e} rad/s and a substep may span at most {MAX_IRREGULARITY_PHASE_PER_SUBSTEP} rad of it",

@@ -44,6 +44,7 @@ use serde::Deserialize;
 
 use super::{Cable, Station};
 use crate::params::{ParamError, TunnelParams, CABLES_JSON, CABLES_NONE, CABLES_PATTERN};
+use crate::fmu::md::names;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -102,7 +103,7 @@ struct Geo {
     water_depth: f64,
 }
 
-const JSON: &str = "cables.layout_json";
+const JSON: &str = names::CABLES_LAYOUT_JSON;
 
 fn cable_from_spec(s: &CableSpec, g: &Geo, where_: &str) -> Result<Cable, ParamError> {
     let err = |msg: String| ParamError::new(JSON, format!("{where_}: {msg}"));
@@ -397,7 +398,7 @@ pub fn build_layout(p: &TunnelParams) -> Result<Vec<Station>, ParamError> {
         CABLES_PATTERN => Ok(pattern_layout(p)),
         CABLES_JSON => parse_layout_json(&p.cables_layout_json, p),
         other => Err(ParamError::new(
-            "cables.layout",
+            names::CABLES_LAYOUT,
             format!("= {other} is unknown"),
         )),
     }

@@ -4,10 +4,11 @@ use crate::derived::Derived;
 use crate::model::Tunnel;
 use crate::outputs::MonitorOutputs;
 use crate::params::ParamError;
+use crate::fmu::md::names;
 
 /// Parses `monitors.x` (see [`crate::TunnelParams::monitors_x`]).
 pub fn parse_monitors(s: &str, l: f64) -> Result<Vec<f64>, ParamError> {
-    let name = "monitors.x";
+    let name = names::MONITORS_X;
     if s.trim().is_empty() {
         return Ok(vec![0.25 * l, 0.5 * l, 0.75 * l]);
     }
