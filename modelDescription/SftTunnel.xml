@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SftTunnel" guid="{3f18dc0a-3c67-4d5e-8588-96201e48ec05}"
+<fmiModelDescription fmiVersion="2.0" modelName="SftTunnel" guid="{e91685a9-766b-484a-8bd8-af941d50a489}"
   description="Submerged floating tunnel in waves and currents: a modal Euler-Bernoulli beam (sway, heave, torsion) hinged at both shores, on cable springs, loaded by Morison forces and by up to 32 moving wheel contacts on two eccentric tracks."
   author="SFT FSVI toolkit" version="1.0.0" generationTool="hand-maintained" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SftTunnel" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
@@ -28,6 +28,7 @@
     <SimpleType name="SupportModel"><Enumeration><Item name="discrete" value="0" description="cable stations as discrete springs (BOES, eq. 4.10)"/><Item name="smeared" value="1" description="stations smeared into an elastic foundation (BOEF, eq. 4.8)"/></Enumeration></SimpleType>
     <SimpleType name="StartMode"><Enumeration><Item name="static_equilibrium" value="0" description="start at rest in the static equilibrium"/><Item name="step_load" value="1" description="the thesis start: undeformed, loads applied as a step"/></Enumeration></SimpleType>
     <SimpleType name="WaveType"><Enumeration><Item name="none" value="0" description="still water"/><Item name="regular" value="1" description="regular Airy wave H, T"/><Item name="pierson_moskowitz" value="2" description="irregular sea, Pierson-Moskowitz (eq. 2.8)"/><Item name="jonswap" value="3" description="irregular sea, JONSWAP (eq. 2.9)"/></Enumeration></SimpleType>
+    <SimpleType name="WaveSpreading"><Enumeration><Item name="long_crested" value="0" description="every component in waves.direction_deg"/><Item name="cos_2s" value="1" description="cos-2s spreading, exponent waves.spreading_s"/><Item name="wrapped_normal" value="2" description="wrapped normal spreading, waves.spreading_sigma_deg"/></Enumeration></SimpleType>
     <SimpleType name="CurrentProfile"><Enumeration><Item name="uniform" value="0" description="uniform over depth"/><Item name="linear" value="1" description="linear profile (eq. 2.5)"/></Enumeration></SimpleType>
     <SimpleType name="CableLayout"><Enumeration><Item name="none" value="0" description="no cables: a bare hinged beam"/><Item name="pattern" value="1" description="the thesis pattern from the cables.* numbers"/><Item name="json" value="2" description="the layout in cables.layout_json"/></Enumeration></SimpleType>
     <SimpleType name="RailDatum"><Enumeration><Item name="static_shape" value="0" description="rail displacement from the static-equilibrium shape"/><Item name="undeformed" value="1" description="from the undeformed line (thesis)"/></Enumeration></SimpleType>
@@ -1177,6 +1178,9 @@
     <!-- 1132 --><ScalarVariable name="morison.note" valueReference="1131" description="The Morison regime, in words" causality="calculatedParameter" variability="fixed" initial="calculated"><String/></ScalarVariable>
     <!-- 1133 --><ScalarVariable name="hydro.quadrature" valueReference="1132" description="The quadrature along x of the hydrodynamic loads" causality="calculatedParameter" variability="fixed" initial="calculated"><String/></ScalarVariable>
     <!-- 1134 --><ScalarVariable name="solver.linear_algebra_used" valueReference="1133" description="Linear algebra in use" causality="calculatedParameter" variability="fixed" initial="calculated"><String/></ScalarVariable>
+    <!-- 1135 --><ScalarVariable name="waves.spreading" valueReference="1134" description="Spreading, enum: spreading none (long-crested, default), spreading cos 2s, spreading wrapped normal; about waves.direction_deg, irregular seas only" causality="parameter" variability="fixed" initial="exact"><Enumeration declaredType="WaveSpreading" start="0"/></ScalarVariable>
+    <!-- 1136 --><ScalarVariable name="waves.spreading_s" valueReference="1135" description="Spreading s, -: exponent s of the cos-2s spreading D ~ cos^2s((theta - theta0)/2) (10)" causality="parameter" variability="fixed" initial="exact"><Real unit="1" start="10.0" min="5e-324" max="1e6"/></ScalarVariable>
+    <!-- 1137 --><ScalarVariable name="waves.spreading_sigma_deg" valueReference="1136" description="Spreading sigma deg, deg: standard deviation of the wrapped normal spreading (15)" causality="parameter" variability="fixed" initial="exact"><Real unit="deg" start="15.0" min="5e-324" max="360"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -41,6 +41,13 @@ pub const WAVES_PIERSON_MOSKOWITZ: i32 = 2;
 /// `waves.type`: irregular sea, JONSWAP spectrum (eq. 2.9).
 pub const WAVES_JONSWAP: i32 = 3;
 
+/// `waves.spreading`: long-crested, every component in `waves.direction_deg`.
+pub const SPREADING_NONE: i32 = 0;
+/// `waves.spreading`: cos-2s spreading about `waves.direction_deg`, exponent `waves.spreading_s`.
+pub const SPREADING_COS_2S: i32 = 1;
+/// `waves.spreading`: wrapped normal spreading, standard deviation `waves.spreading_sigma_deg`.
+pub const SPREADING_WRAPPED_NORMAL: i32 = 2;
+
 /// `current.profile`: uniform over depth (the thesis, Section 5.5).
 pub const CURRENT_UNIFORM: i32 = 0;
 /// `current.profile`: linear, `V(z) = V0 (z + d)/d` (eq. 2.5).
@@ -197,6 +204,13 @@ pub struct TunnelParams {
     /// `waves.finite_depth`, bool: finite-depth Airy kinematics (true) or the deep-water
     /// form of eq. 5.1 (false).
     pub waves_finite_depth: bool,
+    /// `waves.spreading`, enum: [`SPREADING_NONE`] (long-crested), [`SPREADING_COS_2S`],
+    /// [`SPREADING_WRAPPED_NORMAL`]; short-crested only for an irregular sea.
+    pub waves_spreading: i32,
+    /// `waves.spreading_s`, -: exponent s of the cos-2s spreading (10).
+    pub waves_spreading_s: f64,
+    /// `waves.spreading_sigma_deg`, deg: standard deviation of the wrapped normal spreading (15).
+    pub waves_spreading_sigma_deg: f64,
 
     // --------------------------------------------------------------- current
     /// `current.speed`, m/s: V_0, towards +y (negative: towards -y).
@@ -311,6 +325,9 @@ impl Default for TunnelParams {
             waves_record_length: 4096.0,
             waves_cutoff_factor: 5.0,
             waves_finite_depth: true,
+            waves_spreading: SPREADING_NONE,
+            waves_spreading_s: 10.0,
+            waves_spreading_sigma_deg: 15.0,
 
             current_speed: 0.0,
             current_profile: CURRENT_UNIFORM,
@@ -533,6 +550,25 @@ impl TunnelParams {
                 (WAVES_JONSWAP, "JONSWAP"),
             ],
         )?;
+        choice(
+            names::WAVES_SPREADING,
+            self.waves_spreading,
+            &[
+                (SPREADING_NONE, "long-crested"),
+                (SPREADING_COS_2S, "cos-2s"),
+                (SPREADING_WRAPPED_NORMAL, "wrapped normal"),
+            ],
+        )?;
+        if self.waves_spreading != SPREADING_NONE && self.waves_type == WAVES_REGULAR {
+            return Err(ParamError::new(
+                names::WAVES_SPREADING,
+                format!(
+                    "= {} spreads an irregular sea only: a regular wave is long-crested \
+                     (set waves.type to an irregular sea or waves.spreading to 0)",
+                    self.waves_spreading
+                ),
+            ));
+        }
         if self.waves_type >= WAVES_PIERSON_MOSKOWITZ {
             if self.waves_record_length < 4.0 * self.waves_period {
                 return Err(ParamError::new(

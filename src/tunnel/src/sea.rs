@@ -25,14 +25,25 @@
 //! record (it repeats after `record_length`) and interpolated (cubic Hermite with the
 //! exact derivative series); an oblique sea is summed component by component at the
 //! quadrature points (only the components that reach the tunnel depth).
+//!
+//! Short-crested seas (`waves.spreading` > 0): each component i travels in a direction
+//! beta_i of its own, drawn from the spreading function about `waves.direction_deg`
+//! ([`spreading`]), with the phase `k_i cos(beta_i) x - omega_i t + eps_i` and
+//! `u_y = u_h sin(beta_i)`. The random phases are the long-crested sea's; the directions
+//! come from a second generator seeded from the same `waves.seed`. Such a sea is summed
+//! component by component at every section (no section moves like another).
+
+pub mod spreading;
 
 use rustfft::num_complex::Complex;
 use rustfft::FftPlanner;
 use std::f64::consts::PI;
 
 use crate::params::{
-    TunnelParams, CURRENT_LINEAR, WAVES_JONSWAP, WAVES_NONE, WAVES_PIERSON_MOSKOWITZ, WAVES_REGULAR,
+    TunnelParams, CURRENT_LINEAR, SPREADING_COS_2S, SPREADING_NONE, SPREADING_WRAPPED_NORMAL,
+    WAVES_JONSWAP, WAVES_NONE, WAVES_PIERSON_MOSKOWITZ, WAVES_REGULAR,
 };
+use spreading::Spreading;
 
 /// splitmix64: the small PRNG for the random phases (deterministic across platforms).
 #[derive(Clone, Debug)]
@@ -119,6 +130,10 @@ pub struct Component {
     pub ch: f64,
     pub cv: f64,
     pub phase: f64,
+    /// Wavenumber along the tunnel axis, `k cos(beta)`, rad/m.
+    pub kx: f64,
+    /// sin(beta) of the component's own direction (short-crested seas).
+    pub sin_dir: f64,
 }
 
 /// Kinematics at a point: fluid velocity and acceleration across the tunnel (y) and up (z).
@@ -179,6 +194,8 @@ pub struct Sea {
     pub cos_b: f64,
     /// Beam sea: every section in phase.
     pub beam: bool,
+    /// Short-crested: every component has its own direction.
+    pub short_crested: bool,
     /// Current velocity at the axis depth, m/s (+y).
     pub current: f64,
     /// Ramp duration, s.
@@ -237,6 +254,8 @@ impl Sea {
                 ch: chp,
                 cv: attenuation(kp, z, d, fd).1,
                 phase: p.waves_phase_deg.to_radians(),
+                kx: kp * sea.cos_b,
+                sin_dir: sin_b,
             });
         } else {
             let dw = 2.0 * PI / p.waves_record_length;
@@ -259,9 +278,12 @@ impl Sea {
                     ch,
                     cv,
                     phase,
+                    kx: k * sea.cos_b,
+                    sin_dir: sin_b,
                 });
             }
             debug_assert!(p.waves_type == WAVES_PIERSON_MOSKOWITZ || p.waves_type == WAVES_JONSWAP);
+            sea.spread_directions(p, beta);
         }
         // Components that reach the tunnel (oblique summation): velocity or acceleration
         // amplitude at the axis depth above 1e-6 of the largest.
@@ -274,6 +296,42 @@ impl Sea {
             sea.build_tables();
         }
         sea
+    }
+
+    /// Gives every component its own direction from the spreading of `p` about the mean
+    /// direction `beta` (rad); a long-crested sea is left as it is.
+    fn spread_directions(&mut self, p: &TunnelParams, beta: f64) {
+        let sp = match p.waves_spreading {
+            SPREADING_COS_2S => Spreading::Cos2s {
+                s: p.waves_spreading_s,
+            },
+            SPREADING_WRAPPED_NORMAL => Spreading::WrappedNormal {
+                sigma: p.waves_spreading_sigma_deg.to_radians(),
+            },
+            _ => {
+                debug_assert_eq!(p.waves_spreading, SPREADING_NONE);
+                return;
+            }
+        };
+        let seed = (p.waves_seed as i64 as u64) ^ DIRECTION_SALT;
+        let dirs = sp.directions(self.components.len(), &mut SplitMix64::new(seed));
+        for (c, d) in self.components.iter_mut().zip(dirs) {
+            let (s, co) = (beta + d).sin_cos();
+            c.kx = c.k * co;
+            c.sin_dir = s;
+        }
+        self.short_crested = true;
+        self.beam = false;
+    }
+
+    /// The factors of u_y of component `c`: one applied to each term of the sum, one to
+    /// the sum (sin(beta) for a long-crested sea, factored out of the sum).
+    fn sin_factors(&self, c: &Component) -> (f64, f64) {
+        if self.short_crested {
+            (c.sin_dir, 1.0)
+        } else {
+            (1.0, self.sin_b)
+        }
     }
 
     fn build_tables(&mut self) {
@@ -381,18 +439,21 @@ impl Sea {
             }
         }
         let mut k = Kinematics::default();
+        let mut sum_factor = 1.0;
         for &i in &self.active {
             let c = &self.components[i];
-            let th = c.k * self.cos_b * x - c.omega * t + c.phase;
+            let th = c.kx * x - c.omega * t + c.phase;
             let (s, co) = th.sin_cos();
             let aw = c.amplitude * c.omega;
-            k.uy += aw * c.ch * co;
+            let (each, all) = self.sin_factors(c);
+            sum_factor = all;
+            k.uy += aw * c.ch * co * each;
             k.uz += aw * c.cv * s;
-            k.ay += aw * c.omega * c.ch * s;
+            k.ay += aw * c.omega * c.ch * s * each;
             k.az -= aw * c.omega * c.cv * co;
         }
-        k.uy *= self.sin_b;
-        k.ay *= self.sin_b;
+        k.uy *= sum_factor;
+        k.ay *= sum_factor;
         k
     }
 
@@ -414,16 +475,18 @@ impl Sea {
         }
         for &i in &self.active {
             let c = &self.components[i];
-            let kx = c.k * self.cos_b;
+            let kx = c.kx;
+            let (each, all) = self.sin_factors(c);
+            let sy = each * all;
             // e^{i theta_j}, theta_j = kx (x0 + j dx) - omega t + eps, by rotation along j.
             let (s0, c0) = (kx * x0 - c.omega * t + c.phase).sin_cos();
             let (sd, cd) = (kx * dx).sin_cos();
             let (mut re, mut im) = (c0, s0);
             let aw = c.amplitude * c.omega;
             let (fu, fv, fa, fb) = (
-                aw * c.ch * self.sin_b,
+                aw * c.ch * sy,
                 aw * c.cv,
-                aw * c.omega * c.ch * self.sin_b,
+                aw * c.omega * c.ch * sy,
                 aw * c.omega * c.cv,
             );
             for j in 0..n {
@@ -455,7 +518,7 @@ impl Sea {
         }
         self.components
             .iter()
-            .map(|c| c.amplitude * (c.k * self.cos_b * x - c.omega * t + c.phase).cos())
+            .map(|c| c.amplitude * (c.kx * x - c.omega * t + c.phase).cos())
             .sum()
     }
 
@@ -483,10 +546,13 @@ impl Sea {
         }
         self.active
             .iter()
-            .map(|&i| 2.0 * PI / (self.components[i].k * self.cos_b.abs()))
+            .map(|&i| 2.0 * PI / self.components[i].kx.abs())
             .fold(f64::INFINITY, f64::min)
     }
 }
 
 /// Salt mixed into the seed so that seed 0 does not start from the all-zero state.
 const SEED_SALT: u64 = 0x5EA5_7A7E_0000_0001;
+
+/// Salt of the directions' generator, so that the directions do not repeat the phases.
+const DIRECTION_SALT: u64 = 0xD1EC_7104_5EA5_0002;
