@@ -107,7 +107,10 @@ impl Quantiles {
 
     /// theta with F(theta) = u, u in [0, 1): linear between the tabulated points.
     fn at(&self, u: f64) -> f64 {
-        let i = self.cdf.partition_point(|&c| c <= u).clamp(1, self.cdf.len() - 1);
+        let i = self
+            .cdf
+            .partition_point(|&c| c <= u)
+            .clamp(1, self.cdf.len() - 1);
         let (c0, c1) = (self.cdf[i - 1], self.cdf[i]);
         let f = if c1 > c0 { (u - c0) / (c1 - c0) } else { 0.5 };
         self.theta[i - 1] + f * (self.theta[i] - self.theta[i - 1])
