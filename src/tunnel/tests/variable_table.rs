@@ -154,8 +154,8 @@ fn declared_ranges_are_enforced_to_the_bound() {
             assert!(e.reason.contains("is out of range: it must be"), "{e}");
         }
     }
-    // 39 model parameters carry a min, 10 of them a max too (contact[k].track is glue).
-    assert_eq!(bounds, 49);
+    // 41 model parameters carry a min, 12 of them a max too (contact[k].track is glue).
+    assert_eq!(bounds, 53);
 }
 
 #[test]
