@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SftTunnel" guid="{3f18dc0a-3c67-4d5e-8588-96201e48ec05}"
-  description="Submerged floating tunnel in waves and currents: a modal Euler-Bernoulli beam (sway, heave, torsion) hinged at both shores, on cable springs, loaded by Morison forces and by up to 32 moving wheel contacts on two eccentric tracks."
+<fmiModelDescription fmiVersion="2.0" modelName="SftTunnel" guid="{4a997542-98dd-4fea-8209-acebc8b2090f}"
+  description="Submerged floating tunnel in waves and currents: a modal Euler-Bernoulli beam (sway, heave, torsion) hinged at both shores, on cable springs, loaded by Morison forces and by up to 128 moving wheel contacts on two eccentric tracks."
   author="SFT FSVI toolkit" version="1.0.0" generationTool="hand-maintained" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SftTunnel" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -1177,6 +1177,871 @@
     <!-- 1132 --><ScalarVariable name="morison.note" valueReference="1131" description="The Morison regime, in words" causality="calculatedParameter" variability="fixed" initial="calculated"><String/></ScalarVariable>
     <!-- 1133 --><ScalarVariable name="hydro.quadrature" valueReference="1132" description="The quadrature along x of the hydrodynamic loads" causality="calculatedParameter" variability="fixed" initial="calculated"><String/></ScalarVariable>
     <!-- 1134 --><ScalarVariable name="solver.linear_algebra_used" valueReference="1133" description="Linear algebra in use" causality="calculatedParameter" variability="fixed" initial="calculated"><String/></ScalarVariable>
+    <!-- contacts 33..128: appended after the first interface's variables, whose indices and value references stay as they were -->
+    <!-- 1135 --><ScalarVariable name="contact[33].track" valueReference="1134" description="Track of contact 33: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1136 --><ScalarVariable name="contact[34].track" valueReference="1135" description="Track of contact 34: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1137 --><ScalarVariable name="contact[35].track" valueReference="1136" description="Track of contact 35: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1138 --><ScalarVariable name="contact[36].track" valueReference="1137" description="Track of contact 36: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1139 --><ScalarVariable name="contact[37].track" valueReference="1138" description="Track of contact 37: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1140 --><ScalarVariable name="contact[38].track" valueReference="1139" description="Track of contact 38: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1141 --><ScalarVariable name="contact[39].track" valueReference="1140" description="Track of contact 39: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1142 --><ScalarVariable name="contact[40].track" valueReference="1141" description="Track of contact 40: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1143 --><ScalarVariable name="contact[41].track" valueReference="1142" description="Track of contact 41: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1144 --><ScalarVariable name="contact[42].track" valueReference="1143" description="Track of contact 42: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1145 --><ScalarVariable name="contact[43].track" valueReference="1144" description="Track of contact 43: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1146 --><ScalarVariable name="contact[44].track" valueReference="1145" description="Track of contact 44: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1147 --><ScalarVariable name="contact[45].track" valueReference="1146" description="Track of contact 45: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1148 --><ScalarVariable name="contact[46].track" valueReference="1147" description="Track of contact 46: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1149 --><ScalarVariable name="contact[47].track" valueReference="1148" description="Track of contact 47: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1150 --><ScalarVariable name="contact[48].track" valueReference="1149" description="Track of contact 48: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1151 --><ScalarVariable name="contact[49].track" valueReference="1150" description="Track of contact 49: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1152 --><ScalarVariable name="contact[50].track" valueReference="1151" description="Track of contact 50: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1153 --><ScalarVariable name="contact[51].track" valueReference="1152" description="Track of contact 51: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1154 --><ScalarVariable name="contact[52].track" valueReference="1153" description="Track of contact 52: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1155 --><ScalarVariable name="contact[53].track" valueReference="1154" description="Track of contact 53: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1156 --><ScalarVariable name="contact[54].track" valueReference="1155" description="Track of contact 54: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1157 --><ScalarVariable name="contact[55].track" valueReference="1156" description="Track of contact 55: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1158 --><ScalarVariable name="contact[56].track" valueReference="1157" description="Track of contact 56: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1159 --><ScalarVariable name="contact[57].track" valueReference="1158" description="Track of contact 57: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1160 --><ScalarVariable name="contact[58].track" valueReference="1159" description="Track of contact 58: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1161 --><ScalarVariable name="contact[59].track" valueReference="1160" description="Track of contact 59: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1162 --><ScalarVariable name="contact[60].track" valueReference="1161" description="Track of contact 60: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1163 --><ScalarVariable name="contact[61].track" valueReference="1162" description="Track of contact 61: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1164 --><ScalarVariable name="contact[62].track" valueReference="1163" description="Track of contact 62: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1165 --><ScalarVariable name="contact[63].track" valueReference="1164" description="Track of contact 63: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1166 --><ScalarVariable name="contact[64].track" valueReference="1165" description="Track of contact 64: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1167 --><ScalarVariable name="contact[65].track" valueReference="1166" description="Track of contact 65: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1168 --><ScalarVariable name="contact[66].track" valueReference="1167" description="Track of contact 66: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1169 --><ScalarVariable name="contact[67].track" valueReference="1168" description="Track of contact 67: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1170 --><ScalarVariable name="contact[68].track" valueReference="1169" description="Track of contact 68: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1171 --><ScalarVariable name="contact[69].track" valueReference="1170" description="Track of contact 69: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1172 --><ScalarVariable name="contact[70].track" valueReference="1171" description="Track of contact 70: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1173 --><ScalarVariable name="contact[71].track" valueReference="1172" description="Track of contact 71: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1174 --><ScalarVariable name="contact[72].track" valueReference="1173" description="Track of contact 72: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1175 --><ScalarVariable name="contact[73].track" valueReference="1174" description="Track of contact 73: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1176 --><ScalarVariable name="contact[74].track" valueReference="1175" description="Track of contact 74: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1177 --><ScalarVariable name="contact[75].track" valueReference="1176" description="Track of contact 75: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1178 --><ScalarVariable name="contact[76].track" valueReference="1177" description="Track of contact 76: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1179 --><ScalarVariable name="contact[77].track" valueReference="1178" description="Track of contact 77: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1180 --><ScalarVariable name="contact[78].track" valueReference="1179" description="Track of contact 78: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1181 --><ScalarVariable name="contact[79].track" valueReference="1180" description="Track of contact 79: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1182 --><ScalarVariable name="contact[80].track" valueReference="1181" description="Track of contact 80: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1183 --><ScalarVariable name="contact[81].track" valueReference="1182" description="Track of contact 81: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1184 --><ScalarVariable name="contact[82].track" valueReference="1183" description="Track of contact 82: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1185 --><ScalarVariable name="contact[83].track" valueReference="1184" description="Track of contact 83: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1186 --><ScalarVariable name="contact[84].track" valueReference="1185" description="Track of contact 84: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1187 --><ScalarVariable name="contact[85].track" valueReference="1186" description="Track of contact 85: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1188 --><ScalarVariable name="contact[86].track" valueReference="1187" description="Track of contact 86: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1189 --><ScalarVariable name="contact[87].track" valueReference="1188" description="Track of contact 87: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1190 --><ScalarVariable name="contact[88].track" valueReference="1189" description="Track of contact 88: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1191 --><ScalarVariable name="contact[89].track" valueReference="1190" description="Track of contact 89: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1192 --><ScalarVariable name="contact[90].track" valueReference="1191" description="Track of contact 90: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1193 --><ScalarVariable name="contact[91].track" valueReference="1192" description="Track of contact 91: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1194 --><ScalarVariable name="contact[92].track" valueReference="1193" description="Track of contact 92: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1195 --><ScalarVariable name="contact[93].track" valueReference="1194" description="Track of contact 93: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1196 --><ScalarVariable name="contact[94].track" valueReference="1195" description="Track of contact 94: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1197 --><ScalarVariable name="contact[95].track" valueReference="1196" description="Track of contact 95: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1198 --><ScalarVariable name="contact[96].track" valueReference="1197" description="Track of contact 96: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1199 --><ScalarVariable name="contact[97].track" valueReference="1198" description="Track of contact 97: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1200 --><ScalarVariable name="contact[98].track" valueReference="1199" description="Track of contact 98: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1201 --><ScalarVariable name="contact[99].track" valueReference="1200" description="Track of contact 99: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1202 --><ScalarVariable name="contact[100].track" valueReference="1201" description="Track of contact 100: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1203 --><ScalarVariable name="contact[101].track" valueReference="1202" description="Track of contact 101: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1204 --><ScalarVariable name="contact[102].track" valueReference="1203" description="Track of contact 102: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1205 --><ScalarVariable name="contact[103].track" valueReference="1204" description="Track of contact 103: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1206 --><ScalarVariable name="contact[104].track" valueReference="1205" description="Track of contact 104: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1207 --><ScalarVariable name="contact[105].track" valueReference="1206" description="Track of contact 105: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1208 --><ScalarVariable name="contact[106].track" valueReference="1207" description="Track of contact 106: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1209 --><ScalarVariable name="contact[107].track" valueReference="1208" description="Track of contact 107: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1210 --><ScalarVariable name="contact[108].track" valueReference="1209" description="Track of contact 108: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1211 --><ScalarVariable name="contact[109].track" valueReference="1210" description="Track of contact 109: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1212 --><ScalarVariable name="contact[110].track" valueReference="1211" description="Track of contact 110: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1213 --><ScalarVariable name="contact[111].track" valueReference="1212" description="Track of contact 111: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1214 --><ScalarVariable name="contact[112].track" valueReference="1213" description="Track of contact 112: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1215 --><ScalarVariable name="contact[113].track" valueReference="1214" description="Track of contact 113: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1216 --><ScalarVariable name="contact[114].track" valueReference="1215" description="Track of contact 114: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1217 --><ScalarVariable name="contact[115].track" valueReference="1216" description="Track of contact 115: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1218 --><ScalarVariable name="contact[116].track" valueReference="1217" description="Track of contact 116: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1219 --><ScalarVariable name="contact[117].track" valueReference="1218" description="Track of contact 117: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1220 --><ScalarVariable name="contact[118].track" valueReference="1219" description="Track of contact 118: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1221 --><ScalarVariable name="contact[119].track" valueReference="1220" description="Track of contact 119: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1222 --><ScalarVariable name="contact[120].track" valueReference="1221" description="Track of contact 120: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1223 --><ScalarVariable name="contact[121].track" valueReference="1222" description="Track of contact 121: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1224 --><ScalarVariable name="contact[122].track" valueReference="1223" description="Track of contact 122: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1225 --><ScalarVariable name="contact[123].track" valueReference="1224" description="Track of contact 123: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1226 --><ScalarVariable name="contact[124].track" valueReference="1225" description="Track of contact 124: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1227 --><ScalarVariable name="contact[125].track" valueReference="1226" description="Track of contact 125: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1228 --><ScalarVariable name="contact[126].track" valueReference="1227" description="Track of contact 126: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1229 --><ScalarVariable name="contact[127].track" valueReference="1228" description="Track of contact 127: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1230 --><ScalarVariable name="contact[128].track" valueReference="1229" description="Track of contact 128: 1 (rail.eccentricity_1) or 2 (rail.eccentricity_2)" causality="parameter" variability="fixed" initial="exact"><Integer start="1" min="1" max="2"/></ScalarVariable>
+    <!-- 1231 --><ScalarVariable name="contact[33].x" valueReference="1230" description="Position of contact 33 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1232 --><ScalarVariable name="contact[33].vx" valueReference="1231" description="Speed of contact 33 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1233 --><ScalarVariable name="contact[33].Fz" valueReference="1232" description="Vertical force of contact 33 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1234 --><ScalarVariable name="contact[33].Fy" valueReference="1233" description="Lateral force of contact 33 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1235 --><ScalarVariable name="contact[34].x" valueReference="1234" description="Position of contact 34 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1236 --><ScalarVariable name="contact[34].vx" valueReference="1235" description="Speed of contact 34 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1237 --><ScalarVariable name="contact[34].Fz" valueReference="1236" description="Vertical force of contact 34 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1238 --><ScalarVariable name="contact[34].Fy" valueReference="1237" description="Lateral force of contact 34 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1239 --><ScalarVariable name="contact[35].x" valueReference="1238" description="Position of contact 35 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1240 --><ScalarVariable name="contact[35].vx" valueReference="1239" description="Speed of contact 35 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1241 --><ScalarVariable name="contact[35].Fz" valueReference="1240" description="Vertical force of contact 35 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1242 --><ScalarVariable name="contact[35].Fy" valueReference="1241" description="Lateral force of contact 35 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1243 --><ScalarVariable name="contact[36].x" valueReference="1242" description="Position of contact 36 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1244 --><ScalarVariable name="contact[36].vx" valueReference="1243" description="Speed of contact 36 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1245 --><ScalarVariable name="contact[36].Fz" valueReference="1244" description="Vertical force of contact 36 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1246 --><ScalarVariable name="contact[36].Fy" valueReference="1245" description="Lateral force of contact 36 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1247 --><ScalarVariable name="contact[37].x" valueReference="1246" description="Position of contact 37 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1248 --><ScalarVariable name="contact[37].vx" valueReference="1247" description="Speed of contact 37 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1249 --><ScalarVariable name="contact[37].Fz" valueReference="1248" description="Vertical force of contact 37 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1250 --><ScalarVariable name="contact[37].Fy" valueReference="1249" description="Lateral force of contact 37 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1251 --><ScalarVariable name="contact[38].x" valueReference="1250" description="Position of contact 38 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1252 --><ScalarVariable name="contact[38].vx" valueReference="1251" description="Speed of contact 38 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1253 --><ScalarVariable name="contact[38].Fz" valueReference="1252" description="Vertical force of contact 38 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1254 --><ScalarVariable name="contact[38].Fy" valueReference="1253" description="Lateral force of contact 38 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1255 --><ScalarVariable name="contact[39].x" valueReference="1254" description="Position of contact 39 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1256 --><ScalarVariable name="contact[39].vx" valueReference="1255" description="Speed of contact 39 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1257 --><ScalarVariable name="contact[39].Fz" valueReference="1256" description="Vertical force of contact 39 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1258 --><ScalarVariable name="contact[39].Fy" valueReference="1257" description="Lateral force of contact 39 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1259 --><ScalarVariable name="contact[40].x" valueReference="1258" description="Position of contact 40 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1260 --><ScalarVariable name="contact[40].vx" valueReference="1259" description="Speed of contact 40 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1261 --><ScalarVariable name="contact[40].Fz" valueReference="1260" description="Vertical force of contact 40 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1262 --><ScalarVariable name="contact[40].Fy" valueReference="1261" description="Lateral force of contact 40 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1263 --><ScalarVariable name="contact[41].x" valueReference="1262" description="Position of contact 41 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1264 --><ScalarVariable name="contact[41].vx" valueReference="1263" description="Speed of contact 41 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1265 --><ScalarVariable name="contact[41].Fz" valueReference="1264" description="Vertical force of contact 41 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1266 --><ScalarVariable name="contact[41].Fy" valueReference="1265" description="Lateral force of contact 41 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1267 --><ScalarVariable name="contact[42].x" valueReference="1266" description="Position of contact 42 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1268 --><ScalarVariable name="contact[42].vx" valueReference="1267" description="Speed of contact 42 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1269 --><ScalarVariable name="contact[42].Fz" valueReference="1268" description="Vertical force of contact 42 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1270 --><ScalarVariable name="contact[42].Fy" valueReference="1269" description="Lateral force of contact 42 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1271 --><ScalarVariable name="contact[43].x" valueReference="1270" description="Position of contact 43 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1272 --><ScalarVariable name="contact[43].vx" valueReference="1271" description="Speed of contact 43 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1273 --><ScalarVariable name="contact[43].Fz" valueReference="1272" description="Vertical force of contact 43 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1274 --><ScalarVariable name="contact[43].Fy" valueReference="1273" description="Lateral force of contact 43 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1275 --><ScalarVariable name="contact[44].x" valueReference="1274" description="Position of contact 44 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1276 --><ScalarVariable name="contact[44].vx" valueReference="1275" description="Speed of contact 44 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1277 --><ScalarVariable name="contact[44].Fz" valueReference="1276" description="Vertical force of contact 44 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1278 --><ScalarVariable name="contact[44].Fy" valueReference="1277" description="Lateral force of contact 44 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1279 --><ScalarVariable name="contact[45].x" valueReference="1278" description="Position of contact 45 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1280 --><ScalarVariable name="contact[45].vx" valueReference="1279" description="Speed of contact 45 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1281 --><ScalarVariable name="contact[45].Fz" valueReference="1280" description="Vertical force of contact 45 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1282 --><ScalarVariable name="contact[45].Fy" valueReference="1281" description="Lateral force of contact 45 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1283 --><ScalarVariable name="contact[46].x" valueReference="1282" description="Position of contact 46 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1284 --><ScalarVariable name="contact[46].vx" valueReference="1283" description="Speed of contact 46 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1285 --><ScalarVariable name="contact[46].Fz" valueReference="1284" description="Vertical force of contact 46 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1286 --><ScalarVariable name="contact[46].Fy" valueReference="1285" description="Lateral force of contact 46 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1287 --><ScalarVariable name="contact[47].x" valueReference="1286" description="Position of contact 47 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1288 --><ScalarVariable name="contact[47].vx" valueReference="1287" description="Speed of contact 47 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1289 --><ScalarVariable name="contact[47].Fz" valueReference="1288" description="Vertical force of contact 47 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1290 --><ScalarVariable name="contact[47].Fy" valueReference="1289" description="Lateral force of contact 47 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1291 --><ScalarVariable name="contact[48].x" valueReference="1290" description="Position of contact 48 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1292 --><ScalarVariable name="contact[48].vx" valueReference="1291" description="Speed of contact 48 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1293 --><ScalarVariable name="contact[48].Fz" valueReference="1292" description="Vertical force of contact 48 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1294 --><ScalarVariable name="contact[48].Fy" valueReference="1293" description="Lateral force of contact 48 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1295 --><ScalarVariable name="contact[49].x" valueReference="1294" description="Position of contact 49 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1296 --><ScalarVariable name="contact[49].vx" valueReference="1295" description="Speed of contact 49 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1297 --><ScalarVariable name="contact[49].Fz" valueReference="1296" description="Vertical force of contact 49 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1298 --><ScalarVariable name="contact[49].Fy" valueReference="1297" description="Lateral force of contact 49 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1299 --><ScalarVariable name="contact[50].x" valueReference="1298" description="Position of contact 50 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1300 --><ScalarVariable name="contact[50].vx" valueReference="1299" description="Speed of contact 50 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1301 --><ScalarVariable name="contact[50].Fz" valueReference="1300" description="Vertical force of contact 50 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1302 --><ScalarVariable name="contact[50].Fy" valueReference="1301" description="Lateral force of contact 50 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1303 --><ScalarVariable name="contact[51].x" valueReference="1302" description="Position of contact 51 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1304 --><ScalarVariable name="contact[51].vx" valueReference="1303" description="Speed of contact 51 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1305 --><ScalarVariable name="contact[51].Fz" valueReference="1304" description="Vertical force of contact 51 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1306 --><ScalarVariable name="contact[51].Fy" valueReference="1305" description="Lateral force of contact 51 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1307 --><ScalarVariable name="contact[52].x" valueReference="1306" description="Position of contact 52 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1308 --><ScalarVariable name="contact[52].vx" valueReference="1307" description="Speed of contact 52 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1309 --><ScalarVariable name="contact[52].Fz" valueReference="1308" description="Vertical force of contact 52 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1310 --><ScalarVariable name="contact[52].Fy" valueReference="1309" description="Lateral force of contact 52 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1311 --><ScalarVariable name="contact[53].x" valueReference="1310" description="Position of contact 53 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1312 --><ScalarVariable name="contact[53].vx" valueReference="1311" description="Speed of contact 53 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1313 --><ScalarVariable name="contact[53].Fz" valueReference="1312" description="Vertical force of contact 53 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1314 --><ScalarVariable name="contact[53].Fy" valueReference="1313" description="Lateral force of contact 53 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1315 --><ScalarVariable name="contact[54].x" valueReference="1314" description="Position of contact 54 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1316 --><ScalarVariable name="contact[54].vx" valueReference="1315" description="Speed of contact 54 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1317 --><ScalarVariable name="contact[54].Fz" valueReference="1316" description="Vertical force of contact 54 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1318 --><ScalarVariable name="contact[54].Fy" valueReference="1317" description="Lateral force of contact 54 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1319 --><ScalarVariable name="contact[55].x" valueReference="1318" description="Position of contact 55 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1320 --><ScalarVariable name="contact[55].vx" valueReference="1319" description="Speed of contact 55 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1321 --><ScalarVariable name="contact[55].Fz" valueReference="1320" description="Vertical force of contact 55 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1322 --><ScalarVariable name="contact[55].Fy" valueReference="1321" description="Lateral force of contact 55 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1323 --><ScalarVariable name="contact[56].x" valueReference="1322" description="Position of contact 56 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1324 --><ScalarVariable name="contact[56].vx" valueReference="1323" description="Speed of contact 56 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1325 --><ScalarVariable name="contact[56].Fz" valueReference="1324" description="Vertical force of contact 56 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1326 --><ScalarVariable name="contact[56].Fy" valueReference="1325" description="Lateral force of contact 56 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1327 --><ScalarVariable name="contact[57].x" valueReference="1326" description="Position of contact 57 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1328 --><ScalarVariable name="contact[57].vx" valueReference="1327" description="Speed of contact 57 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1329 --><ScalarVariable name="contact[57].Fz" valueReference="1328" description="Vertical force of contact 57 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1330 --><ScalarVariable name="contact[57].Fy" valueReference="1329" description="Lateral force of contact 57 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1331 --><ScalarVariable name="contact[58].x" valueReference="1330" description="Position of contact 58 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1332 --><ScalarVariable name="contact[58].vx" valueReference="1331" description="Speed of contact 58 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1333 --><ScalarVariable name="contact[58].Fz" valueReference="1332" description="Vertical force of contact 58 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1334 --><ScalarVariable name="contact[58].Fy" valueReference="1333" description="Lateral force of contact 58 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1335 --><ScalarVariable name="contact[59].x" valueReference="1334" description="Position of contact 59 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1336 --><ScalarVariable name="contact[59].vx" valueReference="1335" description="Speed of contact 59 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1337 --><ScalarVariable name="contact[59].Fz" valueReference="1336" description="Vertical force of contact 59 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1338 --><ScalarVariable name="contact[59].Fy" valueReference="1337" description="Lateral force of contact 59 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1339 --><ScalarVariable name="contact[60].x" valueReference="1338" description="Position of contact 60 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1340 --><ScalarVariable name="contact[60].vx" valueReference="1339" description="Speed of contact 60 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1341 --><ScalarVariable name="contact[60].Fz" valueReference="1340" description="Vertical force of contact 60 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1342 --><ScalarVariable name="contact[60].Fy" valueReference="1341" description="Lateral force of contact 60 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1343 --><ScalarVariable name="contact[61].x" valueReference="1342" description="Position of contact 61 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1344 --><ScalarVariable name="contact[61].vx" valueReference="1343" description="Speed of contact 61 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1345 --><ScalarVariable name="contact[61].Fz" valueReference="1344" description="Vertical force of contact 61 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1346 --><ScalarVariable name="contact[61].Fy" valueReference="1345" description="Lateral force of contact 61 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1347 --><ScalarVariable name="contact[62].x" valueReference="1346" description="Position of contact 62 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1348 --><ScalarVariable name="contact[62].vx" valueReference="1347" description="Speed of contact 62 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1349 --><ScalarVariable name="contact[62].Fz" valueReference="1348" description="Vertical force of contact 62 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1350 --><ScalarVariable name="contact[62].Fy" valueReference="1349" description="Lateral force of contact 62 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1351 --><ScalarVariable name="contact[63].x" valueReference="1350" description="Position of contact 63 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1352 --><ScalarVariable name="contact[63].vx" valueReference="1351" description="Speed of contact 63 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1353 --><ScalarVariable name="contact[63].Fz" valueReference="1352" description="Vertical force of contact 63 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1354 --><ScalarVariable name="contact[63].Fy" valueReference="1353" description="Lateral force of contact 63 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1355 --><ScalarVariable name="contact[64].x" valueReference="1354" description="Position of contact 64 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1356 --><ScalarVariable name="contact[64].vx" valueReference="1355" description="Speed of contact 64 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1357 --><ScalarVariable name="contact[64].Fz" valueReference="1356" description="Vertical force of contact 64 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1358 --><ScalarVariable name="contact[64].Fy" valueReference="1357" description="Lateral force of contact 64 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1359 --><ScalarVariable name="contact[65].x" valueReference="1358" description="Position of contact 65 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1360 --><ScalarVariable name="contact[65].vx" valueReference="1359" description="Speed of contact 65 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1361 --><ScalarVariable name="contact[65].Fz" valueReference="1360" description="Vertical force of contact 65 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1362 --><ScalarVariable name="contact[65].Fy" valueReference="1361" description="Lateral force of contact 65 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1363 --><ScalarVariable name="contact[66].x" valueReference="1362" description="Position of contact 66 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1364 --><ScalarVariable name="contact[66].vx" valueReference="1363" description="Speed of contact 66 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1365 --><ScalarVariable name="contact[66].Fz" valueReference="1364" description="Vertical force of contact 66 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1366 --><ScalarVariable name="contact[66].Fy" valueReference="1365" description="Lateral force of contact 66 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1367 --><ScalarVariable name="contact[67].x" valueReference="1366" description="Position of contact 67 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1368 --><ScalarVariable name="contact[67].vx" valueReference="1367" description="Speed of contact 67 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1369 --><ScalarVariable name="contact[67].Fz" valueReference="1368" description="Vertical force of contact 67 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1370 --><ScalarVariable name="contact[67].Fy" valueReference="1369" description="Lateral force of contact 67 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1371 --><ScalarVariable name="contact[68].x" valueReference="1370" description="Position of contact 68 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1372 --><ScalarVariable name="contact[68].vx" valueReference="1371" description="Speed of contact 68 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1373 --><ScalarVariable name="contact[68].Fz" valueReference="1372" description="Vertical force of contact 68 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1374 --><ScalarVariable name="contact[68].Fy" valueReference="1373" description="Lateral force of contact 68 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1375 --><ScalarVariable name="contact[69].x" valueReference="1374" description="Position of contact 69 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1376 --><ScalarVariable name="contact[69].vx" valueReference="1375" description="Speed of contact 69 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1377 --><ScalarVariable name="contact[69].Fz" valueReference="1376" description="Vertical force of contact 69 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1378 --><ScalarVariable name="contact[69].Fy" valueReference="1377" description="Lateral force of contact 69 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1379 --><ScalarVariable name="contact[70].x" valueReference="1378" description="Position of contact 70 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1380 --><ScalarVariable name="contact[70].vx" valueReference="1379" description="Speed of contact 70 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1381 --><ScalarVariable name="contact[70].Fz" valueReference="1380" description="Vertical force of contact 70 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1382 --><ScalarVariable name="contact[70].Fy" valueReference="1381" description="Lateral force of contact 70 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1383 --><ScalarVariable name="contact[71].x" valueReference="1382" description="Position of contact 71 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1384 --><ScalarVariable name="contact[71].vx" valueReference="1383" description="Speed of contact 71 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1385 --><ScalarVariable name="contact[71].Fz" valueReference="1384" description="Vertical force of contact 71 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1386 --><ScalarVariable name="contact[71].Fy" valueReference="1385" description="Lateral force of contact 71 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1387 --><ScalarVariable name="contact[72].x" valueReference="1386" description="Position of contact 72 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1388 --><ScalarVariable name="contact[72].vx" valueReference="1387" description="Speed of contact 72 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1389 --><ScalarVariable name="contact[72].Fz" valueReference="1388" description="Vertical force of contact 72 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1390 --><ScalarVariable name="contact[72].Fy" valueReference="1389" description="Lateral force of contact 72 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1391 --><ScalarVariable name="contact[73].x" valueReference="1390" description="Position of contact 73 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1392 --><ScalarVariable name="contact[73].vx" valueReference="1391" description="Speed of contact 73 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1393 --><ScalarVariable name="contact[73].Fz" valueReference="1392" description="Vertical force of contact 73 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1394 --><ScalarVariable name="contact[73].Fy" valueReference="1393" description="Lateral force of contact 73 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1395 --><ScalarVariable name="contact[74].x" valueReference="1394" description="Position of contact 74 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1396 --><ScalarVariable name="contact[74].vx" valueReference="1395" description="Speed of contact 74 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1397 --><ScalarVariable name="contact[74].Fz" valueReference="1396" description="Vertical force of contact 74 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1398 --><ScalarVariable name="contact[74].Fy" valueReference="1397" description="Lateral force of contact 74 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1399 --><ScalarVariable name="contact[75].x" valueReference="1398" description="Position of contact 75 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1400 --><ScalarVariable name="contact[75].vx" valueReference="1399" description="Speed of contact 75 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1401 --><ScalarVariable name="contact[75].Fz" valueReference="1400" description="Vertical force of contact 75 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1402 --><ScalarVariable name="contact[75].Fy" valueReference="1401" description="Lateral force of contact 75 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1403 --><ScalarVariable name="contact[76].x" valueReference="1402" description="Position of contact 76 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1404 --><ScalarVariable name="contact[76].vx" valueReference="1403" description="Speed of contact 76 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1405 --><ScalarVariable name="contact[76].Fz" valueReference="1404" description="Vertical force of contact 76 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1406 --><ScalarVariable name="contact[76].Fy" valueReference="1405" description="Lateral force of contact 76 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1407 --><ScalarVariable name="contact[77].x" valueReference="1406" description="Position of contact 77 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1408 --><ScalarVariable name="contact[77].vx" valueReference="1407" description="Speed of contact 77 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1409 --><ScalarVariable name="contact[77].Fz" valueReference="1408" description="Vertical force of contact 77 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1410 --><ScalarVariable name="contact[77].Fy" valueReference="1409" description="Lateral force of contact 77 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1411 --><ScalarVariable name="contact[78].x" valueReference="1410" description="Position of contact 78 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1412 --><ScalarVariable name="contact[78].vx" valueReference="1411" description="Speed of contact 78 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1413 --><ScalarVariable name="contact[78].Fz" valueReference="1412" description="Vertical force of contact 78 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1414 --><ScalarVariable name="contact[78].Fy" valueReference="1413" description="Lateral force of contact 78 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1415 --><ScalarVariable name="contact[79].x" valueReference="1414" description="Position of contact 79 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1416 --><ScalarVariable name="contact[79].vx" valueReference="1415" description="Speed of contact 79 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1417 --><ScalarVariable name="contact[79].Fz" valueReference="1416" description="Vertical force of contact 79 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1418 --><ScalarVariable name="contact[79].Fy" valueReference="1417" description="Lateral force of contact 79 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1419 --><ScalarVariable name="contact[80].x" valueReference="1418" description="Position of contact 80 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1420 --><ScalarVariable name="contact[80].vx" valueReference="1419" description="Speed of contact 80 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1421 --><ScalarVariable name="contact[80].Fz" valueReference="1420" description="Vertical force of contact 80 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1422 --><ScalarVariable name="contact[80].Fy" valueReference="1421" description="Lateral force of contact 80 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1423 --><ScalarVariable name="contact[81].x" valueReference="1422" description="Position of contact 81 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1424 --><ScalarVariable name="contact[81].vx" valueReference="1423" description="Speed of contact 81 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1425 --><ScalarVariable name="contact[81].Fz" valueReference="1424" description="Vertical force of contact 81 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1426 --><ScalarVariable name="contact[81].Fy" valueReference="1425" description="Lateral force of contact 81 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1427 --><ScalarVariable name="contact[82].x" valueReference="1426" description="Position of contact 82 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1428 --><ScalarVariable name="contact[82].vx" valueReference="1427" description="Speed of contact 82 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1429 --><ScalarVariable name="contact[82].Fz" valueReference="1428" description="Vertical force of contact 82 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1430 --><ScalarVariable name="contact[82].Fy" valueReference="1429" description="Lateral force of contact 82 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1431 --><ScalarVariable name="contact[83].x" valueReference="1430" description="Position of contact 83 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1432 --><ScalarVariable name="contact[83].vx" valueReference="1431" description="Speed of contact 83 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1433 --><ScalarVariable name="contact[83].Fz" valueReference="1432" description="Vertical force of contact 83 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1434 --><ScalarVariable name="contact[83].Fy" valueReference="1433" description="Lateral force of contact 83 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1435 --><ScalarVariable name="contact[84].x" valueReference="1434" description="Position of contact 84 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1436 --><ScalarVariable name="contact[84].vx" valueReference="1435" description="Speed of contact 84 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1437 --><ScalarVariable name="contact[84].Fz" valueReference="1436" description="Vertical force of contact 84 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1438 --><ScalarVariable name="contact[84].Fy" valueReference="1437" description="Lateral force of contact 84 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1439 --><ScalarVariable name="contact[85].x" valueReference="1438" description="Position of contact 85 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1440 --><ScalarVariable name="contact[85].vx" valueReference="1439" description="Speed of contact 85 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1441 --><ScalarVariable name="contact[85].Fz" valueReference="1440" description="Vertical force of contact 85 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1442 --><ScalarVariable name="contact[85].Fy" valueReference="1441" description="Lateral force of contact 85 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1443 --><ScalarVariable name="contact[86].x" valueReference="1442" description="Position of contact 86 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1444 --><ScalarVariable name="contact[86].vx" valueReference="1443" description="Speed of contact 86 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1445 --><ScalarVariable name="contact[86].Fz" valueReference="1444" description="Vertical force of contact 86 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1446 --><ScalarVariable name="contact[86].Fy" valueReference="1445" description="Lateral force of contact 86 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1447 --><ScalarVariable name="contact[87].x" valueReference="1446" description="Position of contact 87 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1448 --><ScalarVariable name="contact[87].vx" valueReference="1447" description="Speed of contact 87 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1449 --><ScalarVariable name="contact[87].Fz" valueReference="1448" description="Vertical force of contact 87 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1450 --><ScalarVariable name="contact[87].Fy" valueReference="1449" description="Lateral force of contact 87 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1451 --><ScalarVariable name="contact[88].x" valueReference="1450" description="Position of contact 88 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1452 --><ScalarVariable name="contact[88].vx" valueReference="1451" description="Speed of contact 88 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1453 --><ScalarVariable name="contact[88].Fz" valueReference="1452" description="Vertical force of contact 88 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1454 --><ScalarVariable name="contact[88].Fy" valueReference="1453" description="Lateral force of contact 88 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1455 --><ScalarVariable name="contact[89].x" valueReference="1454" description="Position of contact 89 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1456 --><ScalarVariable name="contact[89].vx" valueReference="1455" description="Speed of contact 89 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1457 --><ScalarVariable name="contact[89].Fz" valueReference="1456" description="Vertical force of contact 89 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1458 --><ScalarVariable name="contact[89].Fy" valueReference="1457" description="Lateral force of contact 89 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1459 --><ScalarVariable name="contact[90].x" valueReference="1458" description="Position of contact 90 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1460 --><ScalarVariable name="contact[90].vx" valueReference="1459" description="Speed of contact 90 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1461 --><ScalarVariable name="contact[90].Fz" valueReference="1460" description="Vertical force of contact 90 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1462 --><ScalarVariable name="contact[90].Fy" valueReference="1461" description="Lateral force of contact 90 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1463 --><ScalarVariable name="contact[91].x" valueReference="1462" description="Position of contact 91 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1464 --><ScalarVariable name="contact[91].vx" valueReference="1463" description="Speed of contact 91 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1465 --><ScalarVariable name="contact[91].Fz" valueReference="1464" description="Vertical force of contact 91 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1466 --><ScalarVariable name="contact[91].Fy" valueReference="1465" description="Lateral force of contact 91 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1467 --><ScalarVariable name="contact[92].x" valueReference="1466" description="Position of contact 92 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1468 --><ScalarVariable name="contact[92].vx" valueReference="1467" description="Speed of contact 92 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1469 --><ScalarVariable name="contact[92].Fz" valueReference="1468" description="Vertical force of contact 92 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1470 --><ScalarVariable name="contact[92].Fy" valueReference="1469" description="Lateral force of contact 92 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1471 --><ScalarVariable name="contact[93].x" valueReference="1470" description="Position of contact 93 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1472 --><ScalarVariable name="contact[93].vx" valueReference="1471" description="Speed of contact 93 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1473 --><ScalarVariable name="contact[93].Fz" valueReference="1472" description="Vertical force of contact 93 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1474 --><ScalarVariable name="contact[93].Fy" valueReference="1473" description="Lateral force of contact 93 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1475 --><ScalarVariable name="contact[94].x" valueReference="1474" description="Position of contact 94 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1476 --><ScalarVariable name="contact[94].vx" valueReference="1475" description="Speed of contact 94 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1477 --><ScalarVariable name="contact[94].Fz" valueReference="1476" description="Vertical force of contact 94 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1478 --><ScalarVariable name="contact[94].Fy" valueReference="1477" description="Lateral force of contact 94 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1479 --><ScalarVariable name="contact[95].x" valueReference="1478" description="Position of contact 95 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1480 --><ScalarVariable name="contact[95].vx" valueReference="1479" description="Speed of contact 95 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1481 --><ScalarVariable name="contact[95].Fz" valueReference="1480" description="Vertical force of contact 95 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1482 --><ScalarVariable name="contact[95].Fy" valueReference="1481" description="Lateral force of contact 95 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1483 --><ScalarVariable name="contact[96].x" valueReference="1482" description="Position of contact 96 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1484 --><ScalarVariable name="contact[96].vx" valueReference="1483" description="Speed of contact 96 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1485 --><ScalarVariable name="contact[96].Fz" valueReference="1484" description="Vertical force of contact 96 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1486 --><ScalarVariable name="contact[96].Fy" valueReference="1485" description="Lateral force of contact 96 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1487 --><ScalarVariable name="contact[97].x" valueReference="1486" description="Position of contact 97 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1488 --><ScalarVariable name="contact[97].vx" valueReference="1487" description="Speed of contact 97 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1489 --><ScalarVariable name="contact[97].Fz" valueReference="1488" description="Vertical force of contact 97 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1490 --><ScalarVariable name="contact[97].Fy" valueReference="1489" description="Lateral force of contact 97 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1491 --><ScalarVariable name="contact[98].x" valueReference="1490" description="Position of contact 98 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1492 --><ScalarVariable name="contact[98].vx" valueReference="1491" description="Speed of contact 98 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1493 --><ScalarVariable name="contact[98].Fz" valueReference="1492" description="Vertical force of contact 98 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1494 --><ScalarVariable name="contact[98].Fy" valueReference="1493" description="Lateral force of contact 98 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1495 --><ScalarVariable name="contact[99].x" valueReference="1494" description="Position of contact 99 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1496 --><ScalarVariable name="contact[99].vx" valueReference="1495" description="Speed of contact 99 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1497 --><ScalarVariable name="contact[99].Fz" valueReference="1496" description="Vertical force of contact 99 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1498 --><ScalarVariable name="contact[99].Fy" valueReference="1497" description="Lateral force of contact 99 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1499 --><ScalarVariable name="contact[100].x" valueReference="1498" description="Position of contact 100 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1500 --><ScalarVariable name="contact[100].vx" valueReference="1499" description="Speed of contact 100 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1501 --><ScalarVariable name="contact[100].Fz" valueReference="1500" description="Vertical force of contact 100 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1502 --><ScalarVariable name="contact[100].Fy" valueReference="1501" description="Lateral force of contact 100 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1503 --><ScalarVariable name="contact[101].x" valueReference="1502" description="Position of contact 101 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1504 --><ScalarVariable name="contact[101].vx" valueReference="1503" description="Speed of contact 101 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1505 --><ScalarVariable name="contact[101].Fz" valueReference="1504" description="Vertical force of contact 101 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1506 --><ScalarVariable name="contact[101].Fy" valueReference="1505" description="Lateral force of contact 101 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1507 --><ScalarVariable name="contact[102].x" valueReference="1506" description="Position of contact 102 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1508 --><ScalarVariable name="contact[102].vx" valueReference="1507" description="Speed of contact 102 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1509 --><ScalarVariable name="contact[102].Fz" valueReference="1508" description="Vertical force of contact 102 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1510 --><ScalarVariable name="contact[102].Fy" valueReference="1509" description="Lateral force of contact 102 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1511 --><ScalarVariable name="contact[103].x" valueReference="1510" description="Position of contact 103 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1512 --><ScalarVariable name="contact[103].vx" valueReference="1511" description="Speed of contact 103 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1513 --><ScalarVariable name="contact[103].Fz" valueReference="1512" description="Vertical force of contact 103 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1514 --><ScalarVariable name="contact[103].Fy" valueReference="1513" description="Lateral force of contact 103 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1515 --><ScalarVariable name="contact[104].x" valueReference="1514" description="Position of contact 104 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1516 --><ScalarVariable name="contact[104].vx" valueReference="1515" description="Speed of contact 104 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1517 --><ScalarVariable name="contact[104].Fz" valueReference="1516" description="Vertical force of contact 104 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1518 --><ScalarVariable name="contact[104].Fy" valueReference="1517" description="Lateral force of contact 104 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1519 --><ScalarVariable name="contact[105].x" valueReference="1518" description="Position of contact 105 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1520 --><ScalarVariable name="contact[105].vx" valueReference="1519" description="Speed of contact 105 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1521 --><ScalarVariable name="contact[105].Fz" valueReference="1520" description="Vertical force of contact 105 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1522 --><ScalarVariable name="contact[105].Fy" valueReference="1521" description="Lateral force of contact 105 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1523 --><ScalarVariable name="contact[106].x" valueReference="1522" description="Position of contact 106 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1524 --><ScalarVariable name="contact[106].vx" valueReference="1523" description="Speed of contact 106 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1525 --><ScalarVariable name="contact[106].Fz" valueReference="1524" description="Vertical force of contact 106 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1526 --><ScalarVariable name="contact[106].Fy" valueReference="1525" description="Lateral force of contact 106 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1527 --><ScalarVariable name="contact[107].x" valueReference="1526" description="Position of contact 107 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1528 --><ScalarVariable name="contact[107].vx" valueReference="1527" description="Speed of contact 107 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1529 --><ScalarVariable name="contact[107].Fz" valueReference="1528" description="Vertical force of contact 107 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1530 --><ScalarVariable name="contact[107].Fy" valueReference="1529" description="Lateral force of contact 107 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1531 --><ScalarVariable name="contact[108].x" valueReference="1530" description="Position of contact 108 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1532 --><ScalarVariable name="contact[108].vx" valueReference="1531" description="Speed of contact 108 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1533 --><ScalarVariable name="contact[108].Fz" valueReference="1532" description="Vertical force of contact 108 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1534 --><ScalarVariable name="contact[108].Fy" valueReference="1533" description="Lateral force of contact 108 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1535 --><ScalarVariable name="contact[109].x" valueReference="1534" description="Position of contact 109 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1536 --><ScalarVariable name="contact[109].vx" valueReference="1535" description="Speed of contact 109 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1537 --><ScalarVariable name="contact[109].Fz" valueReference="1536" description="Vertical force of contact 109 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1538 --><ScalarVariable name="contact[109].Fy" valueReference="1537" description="Lateral force of contact 109 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1539 --><ScalarVariable name="contact[110].x" valueReference="1538" description="Position of contact 110 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1540 --><ScalarVariable name="contact[110].vx" valueReference="1539" description="Speed of contact 110 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1541 --><ScalarVariable name="contact[110].Fz" valueReference="1540" description="Vertical force of contact 110 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1542 --><ScalarVariable name="contact[110].Fy" valueReference="1541" description="Lateral force of contact 110 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1543 --><ScalarVariable name="contact[111].x" valueReference="1542" description="Position of contact 111 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1544 --><ScalarVariable name="contact[111].vx" valueReference="1543" description="Speed of contact 111 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1545 --><ScalarVariable name="contact[111].Fz" valueReference="1544" description="Vertical force of contact 111 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1546 --><ScalarVariable name="contact[111].Fy" valueReference="1545" description="Lateral force of contact 111 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1547 --><ScalarVariable name="contact[112].x" valueReference="1546" description="Position of contact 112 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1548 --><ScalarVariable name="contact[112].vx" valueReference="1547" description="Speed of contact 112 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1549 --><ScalarVariable name="contact[112].Fz" valueReference="1548" description="Vertical force of contact 112 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1550 --><ScalarVariable name="contact[112].Fy" valueReference="1549" description="Lateral force of contact 112 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1551 --><ScalarVariable name="contact[113].x" valueReference="1550" description="Position of contact 113 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1552 --><ScalarVariable name="contact[113].vx" valueReference="1551" description="Speed of contact 113 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1553 --><ScalarVariable name="contact[113].Fz" valueReference="1552" description="Vertical force of contact 113 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1554 --><ScalarVariable name="contact[113].Fy" valueReference="1553" description="Lateral force of contact 113 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1555 --><ScalarVariable name="contact[114].x" valueReference="1554" description="Position of contact 114 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1556 --><ScalarVariable name="contact[114].vx" valueReference="1555" description="Speed of contact 114 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1557 --><ScalarVariable name="contact[114].Fz" valueReference="1556" description="Vertical force of contact 114 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1558 --><ScalarVariable name="contact[114].Fy" valueReference="1557" description="Lateral force of contact 114 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1559 --><ScalarVariable name="contact[115].x" valueReference="1558" description="Position of contact 115 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1560 --><ScalarVariable name="contact[115].vx" valueReference="1559" description="Speed of contact 115 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1561 --><ScalarVariable name="contact[115].Fz" valueReference="1560" description="Vertical force of contact 115 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1562 --><ScalarVariable name="contact[115].Fy" valueReference="1561" description="Lateral force of contact 115 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1563 --><ScalarVariable name="contact[116].x" valueReference="1562" description="Position of contact 116 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1564 --><ScalarVariable name="contact[116].vx" valueReference="1563" description="Speed of contact 116 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1565 --><ScalarVariable name="contact[116].Fz" valueReference="1564" description="Vertical force of contact 116 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1566 --><ScalarVariable name="contact[116].Fy" valueReference="1565" description="Lateral force of contact 116 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1567 --><ScalarVariable name="contact[117].x" valueReference="1566" description="Position of contact 117 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1568 --><ScalarVariable name="contact[117].vx" valueReference="1567" description="Speed of contact 117 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1569 --><ScalarVariable name="contact[117].Fz" valueReference="1568" description="Vertical force of contact 117 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1570 --><ScalarVariable name="contact[117].Fy" valueReference="1569" description="Lateral force of contact 117 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1571 --><ScalarVariable name="contact[118].x" valueReference="1570" description="Position of contact 118 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1572 --><ScalarVariable name="contact[118].vx" valueReference="1571" description="Speed of contact 118 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1573 --><ScalarVariable name="contact[118].Fz" valueReference="1572" description="Vertical force of contact 118 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1574 --><ScalarVariable name="contact[118].Fy" valueReference="1573" description="Lateral force of contact 118 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1575 --><ScalarVariable name="contact[119].x" valueReference="1574" description="Position of contact 119 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1576 --><ScalarVariable name="contact[119].vx" valueReference="1575" description="Speed of contact 119 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1577 --><ScalarVariable name="contact[119].Fz" valueReference="1576" description="Vertical force of contact 119 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1578 --><ScalarVariable name="contact[119].Fy" valueReference="1577" description="Lateral force of contact 119 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1579 --><ScalarVariable name="contact[120].x" valueReference="1578" description="Position of contact 120 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1580 --><ScalarVariable name="contact[120].vx" valueReference="1579" description="Speed of contact 120 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1581 --><ScalarVariable name="contact[120].Fz" valueReference="1580" description="Vertical force of contact 120 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1582 --><ScalarVariable name="contact[120].Fy" valueReference="1581" description="Lateral force of contact 120 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1583 --><ScalarVariable name="contact[121].x" valueReference="1582" description="Position of contact 121 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1584 --><ScalarVariable name="contact[121].vx" valueReference="1583" description="Speed of contact 121 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1585 --><ScalarVariable name="contact[121].Fz" valueReference="1584" description="Vertical force of contact 121 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1586 --><ScalarVariable name="contact[121].Fy" valueReference="1585" description="Lateral force of contact 121 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1587 --><ScalarVariable name="contact[122].x" valueReference="1586" description="Position of contact 122 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1588 --><ScalarVariable name="contact[122].vx" valueReference="1587" description="Speed of contact 122 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1589 --><ScalarVariable name="contact[122].Fz" valueReference="1588" description="Vertical force of contact 122 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1590 --><ScalarVariable name="contact[122].Fy" valueReference="1589" description="Lateral force of contact 122 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1591 --><ScalarVariable name="contact[123].x" valueReference="1590" description="Position of contact 123 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1592 --><ScalarVariable name="contact[123].vx" valueReference="1591" description="Speed of contact 123 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1593 --><ScalarVariable name="contact[123].Fz" valueReference="1592" description="Vertical force of contact 123 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1594 --><ScalarVariable name="contact[123].Fy" valueReference="1593" description="Lateral force of contact 123 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1595 --><ScalarVariable name="contact[124].x" valueReference="1594" description="Position of contact 124 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1596 --><ScalarVariable name="contact[124].vx" valueReference="1595" description="Speed of contact 124 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1597 --><ScalarVariable name="contact[124].Fz" valueReference="1596" description="Vertical force of contact 124 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1598 --><ScalarVariable name="contact[124].Fy" valueReference="1597" description="Lateral force of contact 124 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1599 --><ScalarVariable name="contact[125].x" valueReference="1598" description="Position of contact 125 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1600 --><ScalarVariable name="contact[125].vx" valueReference="1599" description="Speed of contact 125 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1601 --><ScalarVariable name="contact[125].Fz" valueReference="1600" description="Vertical force of contact 125 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1602 --><ScalarVariable name="contact[125].Fy" valueReference="1601" description="Lateral force of contact 125 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1603 --><ScalarVariable name="contact[126].x" valueReference="1602" description="Position of contact 126 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1604 --><ScalarVariable name="contact[126].vx" valueReference="1603" description="Speed of contact 126 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1605 --><ScalarVariable name="contact[126].Fz" valueReference="1604" description="Vertical force of contact 126 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1606 --><ScalarVariable name="contact[126].Fy" valueReference="1605" description="Lateral force of contact 126 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1607 --><ScalarVariable name="contact[127].x" valueReference="1606" description="Position of contact 127 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1608 --><ScalarVariable name="contact[127].vx" valueReference="1607" description="Speed of contact 127 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1609 --><ScalarVariable name="contact[127].Fz" valueReference="1608" description="Vertical force of contact 127 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1610 --><ScalarVariable name="contact[127].Fy" valueReference="1609" description="Lateral force of contact 127 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1611 --><ScalarVariable name="contact[128].x" valueReference="1610" description="Position of contact 128 along the tunnel; outside [0, L] it contributes nothing" causality="input" variability="continuous"><Real unit="m" start="-1"/></ScalarVariable>
+    <!-- 1612 --><ScalarVariable name="contact[128].vx" valueReference="1611" description="Speed of contact 128 along x (negative for trains running from L to 0)" causality="input" variability="continuous"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 1613 --><ScalarVariable name="contact[128].Fz" valueReference="1612" description="Vertical force of contact 128 on the rail, + downward" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1614 --><ScalarVariable name="contact[128].Fy" valueReference="1613" description="Lateral force of contact 128 on the rail, + towards +y" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 1615 --><ScalarVariable name="contact[33].z" valueReference="1614" description="Rail vertical displacement under contact 33, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1616 --><ScalarVariable name="contact[33].vz" valueReference="1615" description="Rate of contact[33].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1617 --><ScalarVariable name="contact[33].y" valueReference="1616" description="Rail lateral displacement under contact 33" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1618 --><ScalarVariable name="contact[33].vy" valueReference="1617" description="Rate of contact[33].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1619 --><ScalarVariable name="contact[34].z" valueReference="1618" description="Rail vertical displacement under contact 34, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1620 --><ScalarVariable name="contact[34].vz" valueReference="1619" description="Rate of contact[34].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1621 --><ScalarVariable name="contact[34].y" valueReference="1620" description="Rail lateral displacement under contact 34" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1622 --><ScalarVariable name="contact[34].vy" valueReference="1621" description="Rate of contact[34].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1623 --><ScalarVariable name="contact[35].z" valueReference="1622" description="Rail vertical displacement under contact 35, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1624 --><ScalarVariable name="contact[35].vz" valueReference="1623" description="Rate of contact[35].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1625 --><ScalarVariable name="contact[35].y" valueReference="1624" description="Rail lateral displacement under contact 35" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1626 --><ScalarVariable name="contact[35].vy" valueReference="1625" description="Rate of contact[35].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1627 --><ScalarVariable name="contact[36].z" valueReference="1626" description="Rail vertical displacement under contact 36, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1628 --><ScalarVariable name="contact[36].vz" valueReference="1627" description="Rate of contact[36].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1629 --><ScalarVariable name="contact[36].y" valueReference="1628" description="Rail lateral displacement under contact 36" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1630 --><ScalarVariable name="contact[36].vy" valueReference="1629" description="Rate of contact[36].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1631 --><ScalarVariable name="contact[37].z" valueReference="1630" description="Rail vertical displacement under contact 37, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1632 --><ScalarVariable name="contact[37].vz" valueReference="1631" description="Rate of contact[37].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1633 --><ScalarVariable name="contact[37].y" valueReference="1632" description="Rail lateral displacement under contact 37" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1634 --><ScalarVariable name="contact[37].vy" valueReference="1633" description="Rate of contact[37].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1635 --><ScalarVariable name="contact[38].z" valueReference="1634" description="Rail vertical displacement under contact 38, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1636 --><ScalarVariable name="contact[38].vz" valueReference="1635" description="Rate of contact[38].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1637 --><ScalarVariable name="contact[38].y" valueReference="1636" description="Rail lateral displacement under contact 38" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1638 --><ScalarVariable name="contact[38].vy" valueReference="1637" description="Rate of contact[38].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1639 --><ScalarVariable name="contact[39].z" valueReference="1638" description="Rail vertical displacement under contact 39, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1640 --><ScalarVariable name="contact[39].vz" valueReference="1639" description="Rate of contact[39].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1641 --><ScalarVariable name="contact[39].y" valueReference="1640" description="Rail lateral displacement under contact 39" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1642 --><ScalarVariable name="contact[39].vy" valueReference="1641" description="Rate of contact[39].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1643 --><ScalarVariable name="contact[40].z" valueReference="1642" description="Rail vertical displacement under contact 40, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1644 --><ScalarVariable name="contact[40].vz" valueReference="1643" description="Rate of contact[40].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1645 --><ScalarVariable name="contact[40].y" valueReference="1644" description="Rail lateral displacement under contact 40" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1646 --><ScalarVariable name="contact[40].vy" valueReference="1645" description="Rate of contact[40].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1647 --><ScalarVariable name="contact[41].z" valueReference="1646" description="Rail vertical displacement under contact 41, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1648 --><ScalarVariable name="contact[41].vz" valueReference="1647" description="Rate of contact[41].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1649 --><ScalarVariable name="contact[41].y" valueReference="1648" description="Rail lateral displacement under contact 41" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1650 --><ScalarVariable name="contact[41].vy" valueReference="1649" description="Rate of contact[41].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1651 --><ScalarVariable name="contact[42].z" valueReference="1650" description="Rail vertical displacement under contact 42, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1652 --><ScalarVariable name="contact[42].vz" valueReference="1651" description="Rate of contact[42].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1653 --><ScalarVariable name="contact[42].y" valueReference="1652" description="Rail lateral displacement under contact 42" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1654 --><ScalarVariable name="contact[42].vy" valueReference="1653" description="Rate of contact[42].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1655 --><ScalarVariable name="contact[43].z" valueReference="1654" description="Rail vertical displacement under contact 43, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1656 --><ScalarVariable name="contact[43].vz" valueReference="1655" description="Rate of contact[43].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1657 --><ScalarVariable name="contact[43].y" valueReference="1656" description="Rail lateral displacement under contact 43" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1658 --><ScalarVariable name="contact[43].vy" valueReference="1657" description="Rate of contact[43].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1659 --><ScalarVariable name="contact[44].z" valueReference="1658" description="Rail vertical displacement under contact 44, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1660 --><ScalarVariable name="contact[44].vz" valueReference="1659" description="Rate of contact[44].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1661 --><ScalarVariable name="contact[44].y" valueReference="1660" description="Rail lateral displacement under contact 44" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1662 --><ScalarVariable name="contact[44].vy" valueReference="1661" description="Rate of contact[44].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1663 --><ScalarVariable name="contact[45].z" valueReference="1662" description="Rail vertical displacement under contact 45, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1664 --><ScalarVariable name="contact[45].vz" valueReference="1663" description="Rate of contact[45].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1665 --><ScalarVariable name="contact[45].y" valueReference="1664" description="Rail lateral displacement under contact 45" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1666 --><ScalarVariable name="contact[45].vy" valueReference="1665" description="Rate of contact[45].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1667 --><ScalarVariable name="contact[46].z" valueReference="1666" description="Rail vertical displacement under contact 46, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1668 --><ScalarVariable name="contact[46].vz" valueReference="1667" description="Rate of contact[46].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1669 --><ScalarVariable name="contact[46].y" valueReference="1668" description="Rail lateral displacement under contact 46" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1670 --><ScalarVariable name="contact[46].vy" valueReference="1669" description="Rate of contact[46].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1671 --><ScalarVariable name="contact[47].z" valueReference="1670" description="Rail vertical displacement under contact 47, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1672 --><ScalarVariable name="contact[47].vz" valueReference="1671" description="Rate of contact[47].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1673 --><ScalarVariable name="contact[47].y" valueReference="1672" description="Rail lateral displacement under contact 47" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1674 --><ScalarVariable name="contact[47].vy" valueReference="1673" description="Rate of contact[47].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1675 --><ScalarVariable name="contact[48].z" valueReference="1674" description="Rail vertical displacement under contact 48, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1676 --><ScalarVariable name="contact[48].vz" valueReference="1675" description="Rate of contact[48].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1677 --><ScalarVariable name="contact[48].y" valueReference="1676" description="Rail lateral displacement under contact 48" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1678 --><ScalarVariable name="contact[48].vy" valueReference="1677" description="Rate of contact[48].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1679 --><ScalarVariable name="contact[49].z" valueReference="1678" description="Rail vertical displacement under contact 49, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1680 --><ScalarVariable name="contact[49].vz" valueReference="1679" description="Rate of contact[49].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1681 --><ScalarVariable name="contact[49].y" valueReference="1680" description="Rail lateral displacement under contact 49" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1682 --><ScalarVariable name="contact[49].vy" valueReference="1681" description="Rate of contact[49].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1683 --><ScalarVariable name="contact[50].z" valueReference="1682" description="Rail vertical displacement under contact 50, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1684 --><ScalarVariable name="contact[50].vz" valueReference="1683" description="Rate of contact[50].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1685 --><ScalarVariable name="contact[50].y" valueReference="1684" description="Rail lateral displacement under contact 50" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1686 --><ScalarVariable name="contact[50].vy" valueReference="1685" description="Rate of contact[50].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1687 --><ScalarVariable name="contact[51].z" valueReference="1686" description="Rail vertical displacement under contact 51, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1688 --><ScalarVariable name="contact[51].vz" valueReference="1687" description="Rate of contact[51].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1689 --><ScalarVariable name="contact[51].y" valueReference="1688" description="Rail lateral displacement under contact 51" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1690 --><ScalarVariable name="contact[51].vy" valueReference="1689" description="Rate of contact[51].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1691 --><ScalarVariable name="contact[52].z" valueReference="1690" description="Rail vertical displacement under contact 52, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1692 --><ScalarVariable name="contact[52].vz" valueReference="1691" description="Rate of contact[52].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1693 --><ScalarVariable name="contact[52].y" valueReference="1692" description="Rail lateral displacement under contact 52" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1694 --><ScalarVariable name="contact[52].vy" valueReference="1693" description="Rate of contact[52].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1695 --><ScalarVariable name="contact[53].z" valueReference="1694" description="Rail vertical displacement under contact 53, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1696 --><ScalarVariable name="contact[53].vz" valueReference="1695" description="Rate of contact[53].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1697 --><ScalarVariable name="contact[53].y" valueReference="1696" description="Rail lateral displacement under contact 53" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1698 --><ScalarVariable name="contact[53].vy" valueReference="1697" description="Rate of contact[53].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1699 --><ScalarVariable name="contact[54].z" valueReference="1698" description="Rail vertical displacement under contact 54, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1700 --><ScalarVariable name="contact[54].vz" valueReference="1699" description="Rate of contact[54].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1701 --><ScalarVariable name="contact[54].y" valueReference="1700" description="Rail lateral displacement under contact 54" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1702 --><ScalarVariable name="contact[54].vy" valueReference="1701" description="Rate of contact[54].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1703 --><ScalarVariable name="contact[55].z" valueReference="1702" description="Rail vertical displacement under contact 55, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1704 --><ScalarVariable name="contact[55].vz" valueReference="1703" description="Rate of contact[55].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1705 --><ScalarVariable name="contact[55].y" valueReference="1704" description="Rail lateral displacement under contact 55" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1706 --><ScalarVariable name="contact[55].vy" valueReference="1705" description="Rate of contact[55].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1707 --><ScalarVariable name="contact[56].z" valueReference="1706" description="Rail vertical displacement under contact 56, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1708 --><ScalarVariable name="contact[56].vz" valueReference="1707" description="Rate of contact[56].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1709 --><ScalarVariable name="contact[56].y" valueReference="1708" description="Rail lateral displacement under contact 56" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1710 --><ScalarVariable name="contact[56].vy" valueReference="1709" description="Rate of contact[56].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1711 --><ScalarVariable name="contact[57].z" valueReference="1710" description="Rail vertical displacement under contact 57, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1712 --><ScalarVariable name="contact[57].vz" valueReference="1711" description="Rate of contact[57].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1713 --><ScalarVariable name="contact[57].y" valueReference="1712" description="Rail lateral displacement under contact 57" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1714 --><ScalarVariable name="contact[57].vy" valueReference="1713" description="Rate of contact[57].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1715 --><ScalarVariable name="contact[58].z" valueReference="1714" description="Rail vertical displacement under contact 58, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1716 --><ScalarVariable name="contact[58].vz" valueReference="1715" description="Rate of contact[58].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1717 --><ScalarVariable name="contact[58].y" valueReference="1716" description="Rail lateral displacement under contact 58" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1718 --><ScalarVariable name="contact[58].vy" valueReference="1717" description="Rate of contact[58].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1719 --><ScalarVariable name="contact[59].z" valueReference="1718" description="Rail vertical displacement under contact 59, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1720 --><ScalarVariable name="contact[59].vz" valueReference="1719" description="Rate of contact[59].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1721 --><ScalarVariable name="contact[59].y" valueReference="1720" description="Rail lateral displacement under contact 59" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1722 --><ScalarVariable name="contact[59].vy" valueReference="1721" description="Rate of contact[59].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1723 --><ScalarVariable name="contact[60].z" valueReference="1722" description="Rail vertical displacement under contact 60, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1724 --><ScalarVariable name="contact[60].vz" valueReference="1723" description="Rate of contact[60].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1725 --><ScalarVariable name="contact[60].y" valueReference="1724" description="Rail lateral displacement under contact 60" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1726 --><ScalarVariable name="contact[60].vy" valueReference="1725" description="Rate of contact[60].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1727 --><ScalarVariable name="contact[61].z" valueReference="1726" description="Rail vertical displacement under contact 61, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1728 --><ScalarVariable name="contact[61].vz" valueReference="1727" description="Rate of contact[61].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1729 --><ScalarVariable name="contact[61].y" valueReference="1728" description="Rail lateral displacement under contact 61" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1730 --><ScalarVariable name="contact[61].vy" valueReference="1729" description="Rate of contact[61].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1731 --><ScalarVariable name="contact[62].z" valueReference="1730" description="Rail vertical displacement under contact 62, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1732 --><ScalarVariable name="contact[62].vz" valueReference="1731" description="Rate of contact[62].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1733 --><ScalarVariable name="contact[62].y" valueReference="1732" description="Rail lateral displacement under contact 62" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1734 --><ScalarVariable name="contact[62].vy" valueReference="1733" description="Rate of contact[62].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1735 --><ScalarVariable name="contact[63].z" valueReference="1734" description="Rail vertical displacement under contact 63, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1736 --><ScalarVariable name="contact[63].vz" valueReference="1735" description="Rate of contact[63].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1737 --><ScalarVariable name="contact[63].y" valueReference="1736" description="Rail lateral displacement under contact 63" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1738 --><ScalarVariable name="contact[63].vy" valueReference="1737" description="Rate of contact[63].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1739 --><ScalarVariable name="contact[64].z" valueReference="1738" description="Rail vertical displacement under contact 64, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1740 --><ScalarVariable name="contact[64].vz" valueReference="1739" description="Rate of contact[64].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1741 --><ScalarVariable name="contact[64].y" valueReference="1740" description="Rail lateral displacement under contact 64" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1742 --><ScalarVariable name="contact[64].vy" valueReference="1741" description="Rate of contact[64].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1743 --><ScalarVariable name="contact[65].z" valueReference="1742" description="Rail vertical displacement under contact 65, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1744 --><ScalarVariable name="contact[65].vz" valueReference="1743" description="Rate of contact[65].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1745 --><ScalarVariable name="contact[65].y" valueReference="1744" description="Rail lateral displacement under contact 65" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1746 --><ScalarVariable name="contact[65].vy" valueReference="1745" description="Rate of contact[65].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1747 --><ScalarVariable name="contact[66].z" valueReference="1746" description="Rail vertical displacement under contact 66, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1748 --><ScalarVariable name="contact[66].vz" valueReference="1747" description="Rate of contact[66].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1749 --><ScalarVariable name="contact[66].y" valueReference="1748" description="Rail lateral displacement under contact 66" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1750 --><ScalarVariable name="contact[66].vy" valueReference="1749" description="Rate of contact[66].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1751 --><ScalarVariable name="contact[67].z" valueReference="1750" description="Rail vertical displacement under contact 67, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1752 --><ScalarVariable name="contact[67].vz" valueReference="1751" description="Rate of contact[67].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1753 --><ScalarVariable name="contact[67].y" valueReference="1752" description="Rail lateral displacement under contact 67" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1754 --><ScalarVariable name="contact[67].vy" valueReference="1753" description="Rate of contact[67].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1755 --><ScalarVariable name="contact[68].z" valueReference="1754" description="Rail vertical displacement under contact 68, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1756 --><ScalarVariable name="contact[68].vz" valueReference="1755" description="Rate of contact[68].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1757 --><ScalarVariable name="contact[68].y" valueReference="1756" description="Rail lateral displacement under contact 68" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1758 --><ScalarVariable name="contact[68].vy" valueReference="1757" description="Rate of contact[68].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1759 --><ScalarVariable name="contact[69].z" valueReference="1758" description="Rail vertical displacement under contact 69, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1760 --><ScalarVariable name="contact[69].vz" valueReference="1759" description="Rate of contact[69].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1761 --><ScalarVariable name="contact[69].y" valueReference="1760" description="Rail lateral displacement under contact 69" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1762 --><ScalarVariable name="contact[69].vy" valueReference="1761" description="Rate of contact[69].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1763 --><ScalarVariable name="contact[70].z" valueReference="1762" description="Rail vertical displacement under contact 70, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1764 --><ScalarVariable name="contact[70].vz" valueReference="1763" description="Rate of contact[70].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1765 --><ScalarVariable name="contact[70].y" valueReference="1764" description="Rail lateral displacement under contact 70" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1766 --><ScalarVariable name="contact[70].vy" valueReference="1765" description="Rate of contact[70].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1767 --><ScalarVariable name="contact[71].z" valueReference="1766" description="Rail vertical displacement under contact 71, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1768 --><ScalarVariable name="contact[71].vz" valueReference="1767" description="Rate of contact[71].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1769 --><ScalarVariable name="contact[71].y" valueReference="1768" description="Rail lateral displacement under contact 71" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1770 --><ScalarVariable name="contact[71].vy" valueReference="1769" description="Rate of contact[71].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1771 --><ScalarVariable name="contact[72].z" valueReference="1770" description="Rail vertical displacement under contact 72, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1772 --><ScalarVariable name="contact[72].vz" valueReference="1771" description="Rate of contact[72].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1773 --><ScalarVariable name="contact[72].y" valueReference="1772" description="Rail lateral displacement under contact 72" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1774 --><ScalarVariable name="contact[72].vy" valueReference="1773" description="Rate of contact[72].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1775 --><ScalarVariable name="contact[73].z" valueReference="1774" description="Rail vertical displacement under contact 73, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1776 --><ScalarVariable name="contact[73].vz" valueReference="1775" description="Rate of contact[73].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1777 --><ScalarVariable name="contact[73].y" valueReference="1776" description="Rail lateral displacement under contact 73" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1778 --><ScalarVariable name="contact[73].vy" valueReference="1777" description="Rate of contact[73].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1779 --><ScalarVariable name="contact[74].z" valueReference="1778" description="Rail vertical displacement under contact 74, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1780 --><ScalarVariable name="contact[74].vz" valueReference="1779" description="Rate of contact[74].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1781 --><ScalarVariable name="contact[74].y" valueReference="1780" description="Rail lateral displacement under contact 74" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1782 --><ScalarVariable name="contact[74].vy" valueReference="1781" description="Rate of contact[74].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1783 --><ScalarVariable name="contact[75].z" valueReference="1782" description="Rail vertical displacement under contact 75, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1784 --><ScalarVariable name="contact[75].vz" valueReference="1783" description="Rate of contact[75].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1785 --><ScalarVariable name="contact[75].y" valueReference="1784" description="Rail lateral displacement under contact 75" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1786 --><ScalarVariable name="contact[75].vy" valueReference="1785" description="Rate of contact[75].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1787 --><ScalarVariable name="contact[76].z" valueReference="1786" description="Rail vertical displacement under contact 76, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1788 --><ScalarVariable name="contact[76].vz" valueReference="1787" description="Rate of contact[76].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1789 --><ScalarVariable name="contact[76].y" valueReference="1788" description="Rail lateral displacement under contact 76" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1790 --><ScalarVariable name="contact[76].vy" valueReference="1789" description="Rate of contact[76].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1791 --><ScalarVariable name="contact[77].z" valueReference="1790" description="Rail vertical displacement under contact 77, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1792 --><ScalarVariable name="contact[77].vz" valueReference="1791" description="Rate of contact[77].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1793 --><ScalarVariable name="contact[77].y" valueReference="1792" description="Rail lateral displacement under contact 77" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1794 --><ScalarVariable name="contact[77].vy" valueReference="1793" description="Rate of contact[77].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1795 --><ScalarVariable name="contact[78].z" valueReference="1794" description="Rail vertical displacement under contact 78, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1796 --><ScalarVariable name="contact[78].vz" valueReference="1795" description="Rate of contact[78].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1797 --><ScalarVariable name="contact[78].y" valueReference="1796" description="Rail lateral displacement under contact 78" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1798 --><ScalarVariable name="contact[78].vy" valueReference="1797" description="Rate of contact[78].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1799 --><ScalarVariable name="contact[79].z" valueReference="1798" description="Rail vertical displacement under contact 79, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1800 --><ScalarVariable name="contact[79].vz" valueReference="1799" description="Rate of contact[79].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1801 --><ScalarVariable name="contact[79].y" valueReference="1800" description="Rail lateral displacement under contact 79" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1802 --><ScalarVariable name="contact[79].vy" valueReference="1801" description="Rate of contact[79].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1803 --><ScalarVariable name="contact[80].z" valueReference="1802" description="Rail vertical displacement under contact 80, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1804 --><ScalarVariable name="contact[80].vz" valueReference="1803" description="Rate of contact[80].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1805 --><ScalarVariable name="contact[80].y" valueReference="1804" description="Rail lateral displacement under contact 80" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1806 --><ScalarVariable name="contact[80].vy" valueReference="1805" description="Rate of contact[80].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1807 --><ScalarVariable name="contact[81].z" valueReference="1806" description="Rail vertical displacement under contact 81, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1808 --><ScalarVariable name="contact[81].vz" valueReference="1807" description="Rate of contact[81].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1809 --><ScalarVariable name="contact[81].y" valueReference="1808" description="Rail lateral displacement under contact 81" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1810 --><ScalarVariable name="contact[81].vy" valueReference="1809" description="Rate of contact[81].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1811 --><ScalarVariable name="contact[82].z" valueReference="1810" description="Rail vertical displacement under contact 82, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1812 --><ScalarVariable name="contact[82].vz" valueReference="1811" description="Rate of contact[82].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1813 --><ScalarVariable name="contact[82].y" valueReference="1812" description="Rail lateral displacement under contact 82" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1814 --><ScalarVariable name="contact[82].vy" valueReference="1813" description="Rate of contact[82].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1815 --><ScalarVariable name="contact[83].z" valueReference="1814" description="Rail vertical displacement under contact 83, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1816 --><ScalarVariable name="contact[83].vz" valueReference="1815" description="Rate of contact[83].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1817 --><ScalarVariable name="contact[83].y" valueReference="1816" description="Rail lateral displacement under contact 83" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1818 --><ScalarVariable name="contact[83].vy" valueReference="1817" description="Rate of contact[83].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1819 --><ScalarVariable name="contact[84].z" valueReference="1818" description="Rail vertical displacement under contact 84, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1820 --><ScalarVariable name="contact[84].vz" valueReference="1819" description="Rate of contact[84].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1821 --><ScalarVariable name="contact[84].y" valueReference="1820" description="Rail lateral displacement under contact 84" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1822 --><ScalarVariable name="contact[84].vy" valueReference="1821" description="Rate of contact[84].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1823 --><ScalarVariable name="contact[85].z" valueReference="1822" description="Rail vertical displacement under contact 85, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1824 --><ScalarVariable name="contact[85].vz" valueReference="1823" description="Rate of contact[85].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1825 --><ScalarVariable name="contact[85].y" valueReference="1824" description="Rail lateral displacement under contact 85" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1826 --><ScalarVariable name="contact[85].vy" valueReference="1825" description="Rate of contact[85].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1827 --><ScalarVariable name="contact[86].z" valueReference="1826" description="Rail vertical displacement under contact 86, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1828 --><ScalarVariable name="contact[86].vz" valueReference="1827" description="Rate of contact[86].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1829 --><ScalarVariable name="contact[86].y" valueReference="1828" description="Rail lateral displacement under contact 86" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1830 --><ScalarVariable name="contact[86].vy" valueReference="1829" description="Rate of contact[86].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1831 --><ScalarVariable name="contact[87].z" valueReference="1830" description="Rail vertical displacement under contact 87, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1832 --><ScalarVariable name="contact[87].vz" valueReference="1831" description="Rate of contact[87].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1833 --><ScalarVariable name="contact[87].y" valueReference="1832" description="Rail lateral displacement under contact 87" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1834 --><ScalarVariable name="contact[87].vy" valueReference="1833" description="Rate of contact[87].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1835 --><ScalarVariable name="contact[88].z" valueReference="1834" description="Rail vertical displacement under contact 88, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1836 --><ScalarVariable name="contact[88].vz" valueReference="1835" description="Rate of contact[88].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1837 --><ScalarVariable name="contact[88].y" valueReference="1836" description="Rail lateral displacement under contact 88" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1838 --><ScalarVariable name="contact[88].vy" valueReference="1837" description="Rate of contact[88].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1839 --><ScalarVariable name="contact[89].z" valueReference="1838" description="Rail vertical displacement under contact 89, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1840 --><ScalarVariable name="contact[89].vz" valueReference="1839" description="Rate of contact[89].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1841 --><ScalarVariable name="contact[89].y" valueReference="1840" description="Rail lateral displacement under contact 89" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1842 --><ScalarVariable name="contact[89].vy" valueReference="1841" description="Rate of contact[89].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1843 --><ScalarVariable name="contact[90].z" valueReference="1842" description="Rail vertical displacement under contact 90, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1844 --><ScalarVariable name="contact[90].vz" valueReference="1843" description="Rate of contact[90].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1845 --><ScalarVariable name="contact[90].y" valueReference="1844" description="Rail lateral displacement under contact 90" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1846 --><ScalarVariable name="contact[90].vy" valueReference="1845" description="Rate of contact[90].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1847 --><ScalarVariable name="contact[91].z" valueReference="1846" description="Rail vertical displacement under contact 91, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1848 --><ScalarVariable name="contact[91].vz" valueReference="1847" description="Rate of contact[91].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1849 --><ScalarVariable name="contact[91].y" valueReference="1848" description="Rail lateral displacement under contact 91" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1850 --><ScalarVariable name="contact[91].vy" valueReference="1849" description="Rate of contact[91].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1851 --><ScalarVariable name="contact[92].z" valueReference="1850" description="Rail vertical displacement under contact 92, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1852 --><ScalarVariable name="contact[92].vz" valueReference="1851" description="Rate of contact[92].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1853 --><ScalarVariable name="contact[92].y" valueReference="1852" description="Rail lateral displacement under contact 92" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1854 --><ScalarVariable name="contact[92].vy" valueReference="1853" description="Rate of contact[92].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1855 --><ScalarVariable name="contact[93].z" valueReference="1854" description="Rail vertical displacement under contact 93, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1856 --><ScalarVariable name="contact[93].vz" valueReference="1855" description="Rate of contact[93].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1857 --><ScalarVariable name="contact[93].y" valueReference="1856" description="Rail lateral displacement under contact 93" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1858 --><ScalarVariable name="contact[93].vy" valueReference="1857" description="Rate of contact[93].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1859 --><ScalarVariable name="contact[94].z" valueReference="1858" description="Rail vertical displacement under contact 94, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1860 --><ScalarVariable name="contact[94].vz" valueReference="1859" description="Rate of contact[94].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1861 --><ScalarVariable name="contact[94].y" valueReference="1860" description="Rail lateral displacement under contact 94" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1862 --><ScalarVariable name="contact[94].vy" valueReference="1861" description="Rate of contact[94].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1863 --><ScalarVariable name="contact[95].z" valueReference="1862" description="Rail vertical displacement under contact 95, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1864 --><ScalarVariable name="contact[95].vz" valueReference="1863" description="Rate of contact[95].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1865 --><ScalarVariable name="contact[95].y" valueReference="1864" description="Rail lateral displacement under contact 95" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1866 --><ScalarVariable name="contact[95].vy" valueReference="1865" description="Rate of contact[95].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1867 --><ScalarVariable name="contact[96].z" valueReference="1866" description="Rail vertical displacement under contact 96, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1868 --><ScalarVariable name="contact[96].vz" valueReference="1867" description="Rate of contact[96].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1869 --><ScalarVariable name="contact[96].y" valueReference="1868" description="Rail lateral displacement under contact 96" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1870 --><ScalarVariable name="contact[96].vy" valueReference="1869" description="Rate of contact[96].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1871 --><ScalarVariable name="contact[97].z" valueReference="1870" description="Rail vertical displacement under contact 97, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1872 --><ScalarVariable name="contact[97].vz" valueReference="1871" description="Rate of contact[97].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1873 --><ScalarVariable name="contact[97].y" valueReference="1872" description="Rail lateral displacement under contact 97" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1874 --><ScalarVariable name="contact[97].vy" valueReference="1873" description="Rate of contact[97].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1875 --><ScalarVariable name="contact[98].z" valueReference="1874" description="Rail vertical displacement under contact 98, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1876 --><ScalarVariable name="contact[98].vz" valueReference="1875" description="Rate of contact[98].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1877 --><ScalarVariable name="contact[98].y" valueReference="1876" description="Rail lateral displacement under contact 98" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1878 --><ScalarVariable name="contact[98].vy" valueReference="1877" description="Rate of contact[98].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1879 --><ScalarVariable name="contact[99].z" valueReference="1878" description="Rail vertical displacement under contact 99, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1880 --><ScalarVariable name="contact[99].vz" valueReference="1879" description="Rate of contact[99].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1881 --><ScalarVariable name="contact[99].y" valueReference="1880" description="Rail lateral displacement under contact 99" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1882 --><ScalarVariable name="contact[99].vy" valueReference="1881" description="Rate of contact[99].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1883 --><ScalarVariable name="contact[100].z" valueReference="1882" description="Rail vertical displacement under contact 100, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1884 --><ScalarVariable name="contact[100].vz" valueReference="1883" description="Rate of contact[100].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1885 --><ScalarVariable name="contact[100].y" valueReference="1884" description="Rail lateral displacement under contact 100" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1886 --><ScalarVariable name="contact[100].vy" valueReference="1885" description="Rate of contact[100].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1887 --><ScalarVariable name="contact[101].z" valueReference="1886" description="Rail vertical displacement under contact 101, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1888 --><ScalarVariable name="contact[101].vz" valueReference="1887" description="Rate of contact[101].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1889 --><ScalarVariable name="contact[101].y" valueReference="1888" description="Rail lateral displacement under contact 101" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1890 --><ScalarVariable name="contact[101].vy" valueReference="1889" description="Rate of contact[101].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1891 --><ScalarVariable name="contact[102].z" valueReference="1890" description="Rail vertical displacement under contact 102, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1892 --><ScalarVariable name="contact[102].vz" valueReference="1891" description="Rate of contact[102].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1893 --><ScalarVariable name="contact[102].y" valueReference="1892" description="Rail lateral displacement under contact 102" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1894 --><ScalarVariable name="contact[102].vy" valueReference="1893" description="Rate of contact[102].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1895 --><ScalarVariable name="contact[103].z" valueReference="1894" description="Rail vertical displacement under contact 103, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1896 --><ScalarVariable name="contact[103].vz" valueReference="1895" description="Rate of contact[103].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1897 --><ScalarVariable name="contact[103].y" valueReference="1896" description="Rail lateral displacement under contact 103" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1898 --><ScalarVariable name="contact[103].vy" valueReference="1897" description="Rate of contact[103].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1899 --><ScalarVariable name="contact[104].z" valueReference="1898" description="Rail vertical displacement under contact 104, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1900 --><ScalarVariable name="contact[104].vz" valueReference="1899" description="Rate of contact[104].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1901 --><ScalarVariable name="contact[104].y" valueReference="1900" description="Rail lateral displacement under contact 104" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1902 --><ScalarVariable name="contact[104].vy" valueReference="1901" description="Rate of contact[104].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1903 --><ScalarVariable name="contact[105].z" valueReference="1902" description="Rail vertical displacement under contact 105, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1904 --><ScalarVariable name="contact[105].vz" valueReference="1903" description="Rate of contact[105].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1905 --><ScalarVariable name="contact[105].y" valueReference="1904" description="Rail lateral displacement under contact 105" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1906 --><ScalarVariable name="contact[105].vy" valueReference="1905" description="Rate of contact[105].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1907 --><ScalarVariable name="contact[106].z" valueReference="1906" description="Rail vertical displacement under contact 106, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1908 --><ScalarVariable name="contact[106].vz" valueReference="1907" description="Rate of contact[106].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1909 --><ScalarVariable name="contact[106].y" valueReference="1908" description="Rail lateral displacement under contact 106" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1910 --><ScalarVariable name="contact[106].vy" valueReference="1909" description="Rate of contact[106].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1911 --><ScalarVariable name="contact[107].z" valueReference="1910" description="Rail vertical displacement under contact 107, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1912 --><ScalarVariable name="contact[107].vz" valueReference="1911" description="Rate of contact[107].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1913 --><ScalarVariable name="contact[107].y" valueReference="1912" description="Rail lateral displacement under contact 107" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1914 --><ScalarVariable name="contact[107].vy" valueReference="1913" description="Rate of contact[107].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1915 --><ScalarVariable name="contact[108].z" valueReference="1914" description="Rail vertical displacement under contact 108, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1916 --><ScalarVariable name="contact[108].vz" valueReference="1915" description="Rate of contact[108].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1917 --><ScalarVariable name="contact[108].y" valueReference="1916" description="Rail lateral displacement under contact 108" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1918 --><ScalarVariable name="contact[108].vy" valueReference="1917" description="Rate of contact[108].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1919 --><ScalarVariable name="contact[109].z" valueReference="1918" description="Rail vertical displacement under contact 109, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1920 --><ScalarVariable name="contact[109].vz" valueReference="1919" description="Rate of contact[109].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1921 --><ScalarVariable name="contact[109].y" valueReference="1920" description="Rail lateral displacement under contact 109" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1922 --><ScalarVariable name="contact[109].vy" valueReference="1921" description="Rate of contact[109].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1923 --><ScalarVariable name="contact[110].z" valueReference="1922" description="Rail vertical displacement under contact 110, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1924 --><ScalarVariable name="contact[110].vz" valueReference="1923" description="Rate of contact[110].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1925 --><ScalarVariable name="contact[110].y" valueReference="1924" description="Rail lateral displacement under contact 110" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1926 --><ScalarVariable name="contact[110].vy" valueReference="1925" description="Rate of contact[110].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1927 --><ScalarVariable name="contact[111].z" valueReference="1926" description="Rail vertical displacement under contact 111, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1928 --><ScalarVariable name="contact[111].vz" valueReference="1927" description="Rate of contact[111].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1929 --><ScalarVariable name="contact[111].y" valueReference="1928" description="Rail lateral displacement under contact 111" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1930 --><ScalarVariable name="contact[111].vy" valueReference="1929" description="Rate of contact[111].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1931 --><ScalarVariable name="contact[112].z" valueReference="1930" description="Rail vertical displacement under contact 112, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1932 --><ScalarVariable name="contact[112].vz" valueReference="1931" description="Rate of contact[112].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1933 --><ScalarVariable name="contact[112].y" valueReference="1932" description="Rail lateral displacement under contact 112" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1934 --><ScalarVariable name="contact[112].vy" valueReference="1933" description="Rate of contact[112].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1935 --><ScalarVariable name="contact[113].z" valueReference="1934" description="Rail vertical displacement under contact 113, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1936 --><ScalarVariable name="contact[113].vz" valueReference="1935" description="Rate of contact[113].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1937 --><ScalarVariable name="contact[113].y" valueReference="1936" description="Rail lateral displacement under contact 113" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1938 --><ScalarVariable name="contact[113].vy" valueReference="1937" description="Rate of contact[113].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1939 --><ScalarVariable name="contact[114].z" valueReference="1938" description="Rail vertical displacement under contact 114, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1940 --><ScalarVariable name="contact[114].vz" valueReference="1939" description="Rate of contact[114].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1941 --><ScalarVariable name="contact[114].y" valueReference="1940" description="Rail lateral displacement under contact 114" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1942 --><ScalarVariable name="contact[114].vy" valueReference="1941" description="Rate of contact[114].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1943 --><ScalarVariable name="contact[115].z" valueReference="1942" description="Rail vertical displacement under contact 115, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1944 --><ScalarVariable name="contact[115].vz" valueReference="1943" description="Rate of contact[115].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1945 --><ScalarVariable name="contact[115].y" valueReference="1944" description="Rail lateral displacement under contact 115" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1946 --><ScalarVariable name="contact[115].vy" valueReference="1945" description="Rate of contact[115].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1947 --><ScalarVariable name="contact[116].z" valueReference="1946" description="Rail vertical displacement under contact 116, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1948 --><ScalarVariable name="contact[116].vz" valueReference="1947" description="Rate of contact[116].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1949 --><ScalarVariable name="contact[116].y" valueReference="1948" description="Rail lateral displacement under contact 116" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1950 --><ScalarVariable name="contact[116].vy" valueReference="1949" description="Rate of contact[116].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1951 --><ScalarVariable name="contact[117].z" valueReference="1950" description="Rail vertical displacement under contact 117, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1952 --><ScalarVariable name="contact[117].vz" valueReference="1951" description="Rate of contact[117].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1953 --><ScalarVariable name="contact[117].y" valueReference="1952" description="Rail lateral displacement under contact 117" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1954 --><ScalarVariable name="contact[117].vy" valueReference="1953" description="Rate of contact[117].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1955 --><ScalarVariable name="contact[118].z" valueReference="1954" description="Rail vertical displacement under contact 118, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1956 --><ScalarVariable name="contact[118].vz" valueReference="1955" description="Rate of contact[118].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1957 --><ScalarVariable name="contact[118].y" valueReference="1956" description="Rail lateral displacement under contact 118" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1958 --><ScalarVariable name="contact[118].vy" valueReference="1957" description="Rate of contact[118].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1959 --><ScalarVariable name="contact[119].z" valueReference="1958" description="Rail vertical displacement under contact 119, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1960 --><ScalarVariable name="contact[119].vz" valueReference="1959" description="Rate of contact[119].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1961 --><ScalarVariable name="contact[119].y" valueReference="1960" description="Rail lateral displacement under contact 119" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1962 --><ScalarVariable name="contact[119].vy" valueReference="1961" description="Rate of contact[119].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1963 --><ScalarVariable name="contact[120].z" valueReference="1962" description="Rail vertical displacement under contact 120, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1964 --><ScalarVariable name="contact[120].vz" valueReference="1963" description="Rate of contact[120].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1965 --><ScalarVariable name="contact[120].y" valueReference="1964" description="Rail lateral displacement under contact 120" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1966 --><ScalarVariable name="contact[120].vy" valueReference="1965" description="Rate of contact[120].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1967 --><ScalarVariable name="contact[121].z" valueReference="1966" description="Rail vertical displacement under contact 121, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1968 --><ScalarVariable name="contact[121].vz" valueReference="1967" description="Rate of contact[121].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1969 --><ScalarVariable name="contact[121].y" valueReference="1968" description="Rail lateral displacement under contact 121" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1970 --><ScalarVariable name="contact[121].vy" valueReference="1969" description="Rate of contact[121].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1971 --><ScalarVariable name="contact[122].z" valueReference="1970" description="Rail vertical displacement under contact 122, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1972 --><ScalarVariable name="contact[122].vz" valueReference="1971" description="Rate of contact[122].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1973 --><ScalarVariable name="contact[122].y" valueReference="1972" description="Rail lateral displacement under contact 122" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1974 --><ScalarVariable name="contact[122].vy" valueReference="1973" description="Rate of contact[122].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1975 --><ScalarVariable name="contact[123].z" valueReference="1974" description="Rail vertical displacement under contact 123, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1976 --><ScalarVariable name="contact[123].vz" valueReference="1975" description="Rate of contact[123].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1977 --><ScalarVariable name="contact[123].y" valueReference="1976" description="Rail lateral displacement under contact 123" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1978 --><ScalarVariable name="contact[123].vy" valueReference="1977" description="Rate of contact[123].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1979 --><ScalarVariable name="contact[124].z" valueReference="1978" description="Rail vertical displacement under contact 124, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1980 --><ScalarVariable name="contact[124].vz" valueReference="1979" description="Rate of contact[124].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1981 --><ScalarVariable name="contact[124].y" valueReference="1980" description="Rail lateral displacement under contact 124" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1982 --><ScalarVariable name="contact[124].vy" valueReference="1981" description="Rate of contact[124].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1983 --><ScalarVariable name="contact[125].z" valueReference="1982" description="Rail vertical displacement under contact 125, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1984 --><ScalarVariable name="contact[125].vz" valueReference="1983" description="Rate of contact[125].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1985 --><ScalarVariable name="contact[125].y" valueReference="1984" description="Rail lateral displacement under contact 125" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1986 --><ScalarVariable name="contact[125].vy" valueReference="1985" description="Rate of contact[125].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1987 --><ScalarVariable name="contact[126].z" valueReference="1986" description="Rail vertical displacement under contact 126, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1988 --><ScalarVariable name="contact[126].vz" valueReference="1987" description="Rate of contact[126].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1989 --><ScalarVariable name="contact[126].y" valueReference="1988" description="Rail lateral displacement under contact 126" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1990 --><ScalarVariable name="contact[126].vy" valueReference="1989" description="Rate of contact[126].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1991 --><ScalarVariable name="contact[127].z" valueReference="1990" description="Rail vertical displacement under contact 127, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1992 --><ScalarVariable name="contact[127].vz" valueReference="1991" description="Rate of contact[127].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1993 --><ScalarVariable name="contact[127].y" valueReference="1992" description="Rail lateral displacement under contact 127" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1994 --><ScalarVariable name="contact[127].vy" valueReference="1993" description="Rate of contact[127].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1995 --><ScalarVariable name="contact[128].z" valueReference="1994" description="Rail vertical displacement under contact 128, + up, from the rail datum (plus the irregularity when the tunnel applies it); 0 outside [0, L]" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1996 --><ScalarVariable name="contact[128].vz" valueReference="1995" description="Rate of contact[128].z along the contact path (dz/dt + vx dz/dx)" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
+    <!-- 1997 --><ScalarVariable name="contact[128].y" valueReference="1996" description="Rail lateral displacement under contact 128" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <!-- 1998 --><ScalarVariable name="contact[128].vy" valueReference="1997" description="Rate of contact[128].y along the contact path" causality="output" variability="continuous"><Real unit="m/s"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1963,6 +2828,390 @@
       <Unknown index="1006" dependencies=""/>
       <Unknown index="1007" dependencies=""/>
       <Unknown index="1008" dependencies=""/>
+      <Unknown index="1615" dependencies="1231 1232"/>
+      <Unknown index="1616" dependencies="1231 1232"/>
+      <Unknown index="1617" dependencies="1231 1232"/>
+      <Unknown index="1618" dependencies="1231 1232"/>
+      <Unknown index="1619" dependencies="1235 1236"/>
+      <Unknown index="1620" dependencies="1235 1236"/>
+      <Unknown index="1621" dependencies="1235 1236"/>
+      <Unknown index="1622" dependencies="1235 1236"/>
+      <Unknown index="1623" dependencies="1239 1240"/>
+      <Unknown index="1624" dependencies="1239 1240"/>
+      <Unknown index="1625" dependencies="1239 1240"/>
+      <Unknown index="1626" dependencies="1239 1240"/>
+      <Unknown index="1627" dependencies="1243 1244"/>
+      <Unknown index="1628" dependencies="1243 1244"/>
+      <Unknown index="1629" dependencies="1243 1244"/>
+      <Unknown index="1630" dependencies="1243 1244"/>
+      <Unknown index="1631" dependencies="1247 1248"/>
+      <Unknown index="1632" dependencies="1247 1248"/>
+      <Unknown index="1633" dependencies="1247 1248"/>
+      <Unknown index="1634" dependencies="1247 1248"/>
+      <Unknown index="1635" dependencies="1251 1252"/>
+      <Unknown index="1636" dependencies="1251 1252"/>
+      <Unknown index="1637" dependencies="1251 1252"/>
+      <Unknown index="1638" dependencies="1251 1252"/>
+      <Unknown index="1639" dependencies="1255 1256"/>
+      <Unknown index="1640" dependencies="1255 1256"/>
+      <Unknown index="1641" dependencies="1255 1256"/>
+      <Unknown index="1642" dependencies="1255 1256"/>
+      <Unknown index="1643" dependencies="1259 1260"/>
+      <Unknown index="1644" dependencies="1259 1260"/>
+      <Unknown index="1645" dependencies="1259 1260"/>
+      <Unknown index="1646" dependencies="1259 1260"/>
+      <Unknown index="1647" dependencies="1263 1264"/>
+      <Unknown index="1648" dependencies="1263 1264"/>
+      <Unknown index="1649" dependencies="1263 1264"/>
+      <Unknown index="1650" dependencies="1263 1264"/>
+      <Unknown index="1651" dependencies="1267 1268"/>
+      <Unknown index="1652" dependencies="1267 1268"/>
+      <Unknown index="1653" dependencies="1267 1268"/>
+      <Unknown index="1654" dependencies="1267 1268"/>
+      <Unknown index="1655" dependencies="1271 1272"/>
+      <Unknown index="1656" dependencies="1271 1272"/>
+      <Unknown index="1657" dependencies="1271 1272"/>
+      <Unknown index="1658" dependencies="1271 1272"/>
+      <Unknown index="1659" dependencies="1275 1276"/>
+      <Unknown index="1660" dependencies="1275 1276"/>
+      <Unknown index="1661" dependencies="1275 1276"/>
+      <Unknown index="1662" dependencies="1275 1276"/>
+      <Unknown index="1663" dependencies="1279 1280"/>
+      <Unknown index="1664" dependencies="1279 1280"/>
+      <Unknown index="1665" dependencies="1279 1280"/>
+      <Unknown index="1666" dependencies="1279 1280"/>
+      <Unknown index="1667" dependencies="1283 1284"/>
+      <Unknown index="1668" dependencies="1283 1284"/>
+      <Unknown index="1669" dependencies="1283 1284"/>
+      <Unknown index="1670" dependencies="1283 1284"/>
+      <Unknown index="1671" dependencies="1287 1288"/>
+      <Unknown index="1672" dependencies="1287 1288"/>
+      <Unknown index="1673" dependencies="1287 1288"/>
+      <Unknown index="1674" dependencies="1287 1288"/>
+      <Unknown index="1675" dependencies="1291 1292"/>
+      <Unknown index="1676" dependencies="1291 1292"/>
+      <Unknown index="1677" dependencies="1291 1292"/>
+      <Unknown index="1678" dependencies="1291 1292"/>
+      <Unknown index="1679" dependencies="1295 1296"/>
+      <Unknown index="1680" dependencies="1295 1296"/>
+      <Unknown index="1681" dependencies="1295 1296"/>
+      <Unknown index="1682" dependencies="1295 1296"/>
+      <Unknown index="1683" dependencies="1299 1300"/>
+      <Unknown index="1684" dependencies="1299 1300"/>
+      <Unknown index="1685" dependencies="1299 1300"/>
+      <Unknown index="1686" dependencies="1299 1300"/>
+      <Unknown index="1687" dependencies="1303 1304"/>
+      <Unknown index="1688" dependencies="1303 1304"/>
+      <Unknown index="1689" dependencies="1303 1304"/>
+      <Unknown index="1690" dependencies="1303 1304"/>
+      <Unknown index="1691" dependencies="1307 1308"/>
+      <Unknown index="1692" dependencies="1307 1308"/>
+      <Unknown index="1693" dependencies="1307 1308"/>
+      <Unknown index="1694" dependencies="1307 1308"/>
+      <Unknown index="1695" dependencies="1311 1312"/>
+      <Unknown index="1696" dependencies="1311 1312"/>
+      <Unknown index="1697" dependencies="1311 1312"/>
+      <Unknown index="1698" dependencies="1311 1312"/>
+      <Unknown index="1699" dependencies="1315 1316"/>
+      <Unknown index="1700" dependencies="1315 1316"/>
+      <Unknown index="1701" dependencies="1315 1316"/>
+      <Unknown index="1702" dependencies="1315 1316"/>
+      <Unknown index="1703" dependencies="1319 1320"/>
+      <Unknown index="1704" dependencies="1319 1320"/>
+      <Unknown index="1705" dependencies="1319 1320"/>
+      <Unknown index="1706" dependencies="1319 1320"/>
+      <Unknown index="1707" dependencies="1323 1324"/>
+      <Unknown index="1708" dependencies="1323 1324"/>
+      <Unknown index="1709" dependencies="1323 1324"/>
+      <Unknown index="1710" dependencies="1323 1324"/>
+      <Unknown index="1711" dependencies="1327 1328"/>
+      <Unknown index="1712" dependencies="1327 1328"/>
+      <Unknown index="1713" dependencies="1327 1328"/>
+      <Unknown index="1714" dependencies="1327 1328"/>
+      <Unknown index="1715" dependencies="1331 1332"/>
+      <Unknown index="1716" dependencies="1331 1332"/>
+      <Unknown index="1717" dependencies="1331 1332"/>
+      <Unknown index="1718" dependencies="1331 1332"/>
+      <Unknown index="1719" dependencies="1335 1336"/>
+      <Unknown index="1720" dependencies="1335 1336"/>
+      <Unknown index="1721" dependencies="1335 1336"/>
+      <Unknown index="1722" dependencies="1335 1336"/>
+      <Unknown index="1723" dependencies="1339 1340"/>
+      <Unknown index="1724" dependencies="1339 1340"/>
+      <Unknown index="1725" dependencies="1339 1340"/>
+      <Unknown index="1726" dependencies="1339 1340"/>
+      <Unknown index="1727" dependencies="1343 1344"/>
+      <Unknown index="1728" dependencies="1343 1344"/>
+      <Unknown index="1729" dependencies="1343 1344"/>
+      <Unknown index="1730" dependencies="1343 1344"/>
+      <Unknown index="1731" dependencies="1347 1348"/>
+      <Unknown index="1732" dependencies="1347 1348"/>
+      <Unknown index="1733" dependencies="1347 1348"/>
+      <Unknown index="1734" dependencies="1347 1348"/>
+      <Unknown index="1735" dependencies="1351 1352"/>
+      <Unknown index="1736" dependencies="1351 1352"/>
+      <Unknown index="1737" dependencies="1351 1352"/>
+      <Unknown index="1738" dependencies="1351 1352"/>
+      <Unknown index="1739" dependencies="1355 1356"/>
+      <Unknown index="1740" dependencies="1355 1356"/>
+      <Unknown index="1741" dependencies="1355 1356"/>
+      <Unknown index="1742" dependencies="1355 1356"/>
+      <Unknown index="1743" dependencies="1359 1360"/>
+      <Unknown index="1744" dependencies="1359 1360"/>
+      <Unknown index="1745" dependencies="1359 1360"/>
+      <Unknown index="1746" dependencies="1359 1360"/>
+      <Unknown index="1747" dependencies="1363 1364"/>
+      <Unknown index="1748" dependencies="1363 1364"/>
+      <Unknown index="1749" dependencies="1363 1364"/>
+      <Unknown index="1750" dependencies="1363 1364"/>
+      <Unknown index="1751" dependencies="1367 1368"/>
+      <Unknown index="1752" dependencies="1367 1368"/>
+      <Unknown index="1753" dependencies="1367 1368"/>
+      <Unknown index="1754" dependencies="1367 1368"/>
+      <Unknown index="1755" dependencies="1371 1372"/>
+      <Unknown index="1756" dependencies="1371 1372"/>
+      <Unknown index="1757" dependencies="1371 1372"/>
+      <Unknown index="1758" dependencies="1371 1372"/>
+      <Unknown index="1759" dependencies="1375 1376"/>
+      <Unknown index="1760" dependencies="1375 1376"/>
+      <Unknown index="1761" dependencies="1375 1376"/>
+      <Unknown index="1762" dependencies="1375 1376"/>
+      <Unknown index="1763" dependencies="1379 1380"/>
+      <Unknown index="1764" dependencies="1379 1380"/>
+      <Unknown index="1765" dependencies="1379 1380"/>
+      <Unknown index="1766" dependencies="1379 1380"/>
+      <Unknown index="1767" dependencies="1383 1384"/>
+      <Unknown index="1768" dependencies="1383 1384"/>
+      <Unknown index="1769" dependencies="1383 1384"/>
+      <Unknown index="1770" dependencies="1383 1384"/>
+      <Unknown index="1771" dependencies="1387 1388"/>
+      <Unknown index="1772" dependencies="1387 1388"/>
+      <Unknown index="1773" dependencies="1387 1388"/>
+      <Unknown index="1774" dependencies="1387 1388"/>
+      <Unknown index="1775" dependencies="1391 1392"/>
+      <Unknown index="1776" dependencies="1391 1392"/>
+      <Unknown index="1777" dependencies="1391 1392"/>
+      <Unknown index="1778" dependencies="1391 1392"/>
+      <Unknown index="1779" dependencies="1395 1396"/>
+      <Unknown index="1780" dependencies="1395 1396"/>
+      <Unknown index="1781" dependencies="1395 1396"/>
+      <Unknown index="1782" dependencies="1395 1396"/>
+      <Unknown index="1783" dependencies="1399 1400"/>
+      <Unknown index="1784" dependencies="1399 1400"/>
+      <Unknown index="1785" dependencies="1399 1400"/>
+      <Unknown index="1786" dependencies="1399 1400"/>
+      <Unknown index="1787" dependencies="1403 1404"/>
+      <Unknown index="1788" dependencies="1403 1404"/>
+      <Unknown index="1789" dependencies="1403 1404"/>
+      <Unknown index="1790" dependencies="1403 1404"/>
+      <Unknown index="1791" dependencies="1407 1408"/>
+      <Unknown index="1792" dependencies="1407 1408"/>
+      <Unknown index="1793" dependencies="1407 1408"/>
+      <Unknown index="1794" dependencies="1407 1408"/>
+      <Unknown index="1795" dependencies="1411 1412"/>
+      <Unknown index="1796" dependencies="1411 1412"/>
+      <Unknown index="1797" dependencies="1411 1412"/>
+      <Unknown index="1798" dependencies="1411 1412"/>
+      <Unknown index="1799" dependencies="1415 1416"/>
+      <Unknown index="1800" dependencies="1415 1416"/>
+      <Unknown index="1801" dependencies="1415 1416"/>
+      <Unknown index="1802" dependencies="1415 1416"/>
+      <Unknown index="1803" dependencies="1419 1420"/>
+      <Unknown index="1804" dependencies="1419 1420"/>
+      <Unknown index="1805" dependencies="1419 1420"/>
+      <Unknown index="1806" dependencies="1419 1420"/>
+      <Unknown index="1807" dependencies="1423 1424"/>
+      <Unknown index="1808" dependencies="1423 1424"/>
+      <Unknown index="1809" dependencies="1423 1424"/>
+      <Unknown index="1810" dependencies="1423 1424"/>
+      <Unknown index="1811" dependencies="1427 1428"/>
+      <Unknown index="1812" dependencies="1427 1428"/>
+      <Unknown index="1813" dependencies="1427 1428"/>
+      <Unknown index="1814" dependencies="1427 1428"/>
+      <Unknown index="1815" dependencies="1431 1432"/>
+      <Unknown index="1816" dependencies="1431 1432"/>
+      <Unknown index="1817" dependencies="1431 1432"/>
+      <Unknown index="1818" dependencies="1431 1432"/>
+      <Unknown index="1819" dependencies="1435 1436"/>
+      <Unknown index="1820" dependencies="1435 1436"/>
+      <Unknown index="1821" dependencies="1435 1436"/>
+      <Unknown index="1822" dependencies="1435 1436"/>
+      <Unknown index="1823" dependencies="1439 1440"/>
+      <Unknown index="1824" dependencies="1439 1440"/>
+      <Unknown index="1825" dependencies="1439 1440"/>
+      <Unknown index="1826" dependencies="1439 1440"/>
+      <Unknown index="1827" dependencies="1443 1444"/>
+      <Unknown index="1828" dependencies="1443 1444"/>
+      <Unknown index="1829" dependencies="1443 1444"/>
+      <Unknown index="1830" dependencies="1443 1444"/>
+      <Unknown index="1831" dependencies="1447 1448"/>
+      <Unknown index="1832" dependencies="1447 1448"/>
+      <Unknown index="1833" dependencies="1447 1448"/>
+      <Unknown index="1834" dependencies="1447 1448"/>
+      <Unknown index="1835" dependencies="1451 1452"/>
+      <Unknown index="1836" dependencies="1451 1452"/>
+      <Unknown index="1837" dependencies="1451 1452"/>
+      <Unknown index="1838" dependencies="1451 1452"/>
+      <Unknown index="1839" dependencies="1455 1456"/>
+      <Unknown index="1840" dependencies="1455 1456"/>
+      <Unknown index="1841" dependencies="1455 1456"/>
+      <Unknown index="1842" dependencies="1455 1456"/>
+      <Unknown index="1843" dependencies="1459 1460"/>
+      <Unknown index="1844" dependencies="1459 1460"/>
+      <Unknown index="1845" dependencies="1459 1460"/>
+      <Unknown index="1846" dependencies="1459 1460"/>
+      <Unknown index="1847" dependencies="1463 1464"/>
+      <Unknown index="1848" dependencies="1463 1464"/>
+      <Unknown index="1849" dependencies="1463 1464"/>
+      <Unknown index="1850" dependencies="1463 1464"/>
+      <Unknown index="1851" dependencies="1467 1468"/>
+      <Unknown index="1852" dependencies="1467 1468"/>
+      <Unknown index="1853" dependencies="1467 1468"/>
+      <Unknown index="1854" dependencies="1467 1468"/>
+      <Unknown index="1855" dependencies="1471 1472"/>
+      <Unknown index="1856" dependencies="1471 1472"/>
+      <Unknown index="1857" dependencies="1471 1472"/>
+      <Unknown index="1858" dependencies="1471 1472"/>
+      <Unknown index="1859" dependencies="1475 1476"/>
+      <Unknown index="1860" dependencies="1475 1476"/>
+      <Unknown index="1861" dependencies="1475 1476"/>
+      <Unknown index="1862" dependencies="1475 1476"/>
+      <Unknown index="1863" dependencies="1479 1480"/>
+      <Unknown index="1864" dependencies="1479 1480"/>
+      <Unknown index="1865" dependencies="1479 1480"/>
+      <Unknown index="1866" dependencies="1479 1480"/>
+      <Unknown index="1867" dependencies="1483 1484"/>
+      <Unknown index="1868" dependencies="1483 1484"/>
+      <Unknown index="1869" dependencies="1483 1484"/>
+      <Unknown index="1870" dependencies="1483 1484"/>
+      <Unknown index="1871" dependencies="1487 1488"/>
+      <Unknown index="1872" dependencies="1487 1488"/>
+      <Unknown index="1873" dependencies="1487 1488"/>
+      <Unknown index="1874" dependencies="1487 1488"/>
+      <Unknown index="1875" dependencies="1491 1492"/>
+      <Unknown index="1876" dependencies="1491 1492"/>
+      <Unknown index="1877" dependencies="1491 1492"/>
+      <Unknown index="1878" dependencies="1491 1492"/>
+      <Unknown index="1879" dependencies="1495 1496"/>
+      <Unknown index="1880" dependencies="1495 1496"/>
+      <Unknown index="1881" dependencies="1495 1496"/>
+      <Unknown index="1882" dependencies="1495 1496"/>
+      <Unknown index="1883" dependencies="1499 1500"/>
+      <Unknown index="1884" dependencies="1499 1500"/>
+      <Unknown index="1885" dependencies="1499 1500"/>
+      <Unknown index="1886" dependencies="1499 1500"/>
+      <Unknown index="1887" dependencies="1503 1504"/>
+      <Unknown index="1888" dependencies="1503 1504"/>
+      <Unknown index="1889" dependencies="1503 1504"/>
+      <Unknown index="1890" dependencies="1503 1504"/>
+      <Unknown index="1891" dependencies="1507 1508"/>
+      <Unknown index="1892" dependencies="1507 1508"/>
+      <Unknown index="1893" dependencies="1507 1508"/>
+      <Unknown index="1894" dependencies="1507 1508"/>
+      <Unknown index="1895" dependencies="1511 1512"/>
+      <Unknown index="1896" dependencies="1511 1512"/>
+      <Unknown index="1897" dependencies="1511 1512"/>
+      <Unknown index="1898" dependencies="1511 1512"/>
+      <Unknown index="1899" dependencies="1515 1516"/>
+      <Unknown index="1900" dependencies="1515 1516"/>
+      <Unknown index="1901" dependencies="1515 1516"/>
+      <Unknown index="1902" dependencies="1515 1516"/>
+      <Unknown index="1903" dependencies="1519 1520"/>
+      <Unknown index="1904" dependencies="1519 1520"/>
+      <Unknown index="1905" dependencies="1519 1520"/>
+      <Unknown index="1906" dependencies="1519 1520"/>
+      <Unknown index="1907" dependencies="1523 1524"/>
+      <Unknown index="1908" dependencies="1523 1524"/>
+      <Unknown index="1909" dependencies="1523 1524"/>
+      <Unknown index="1910" dependencies="1523 1524"/>
+      <Unknown index="1911" dependencies="1527 1528"/>
+      <Unknown index="1912" dependencies="1527 1528"/>
+      <Unknown index="1913" dependencies="1527 1528"/>
+      <Unknown index="1914" dependencies="1527 1528"/>
+      <Unknown index="1915" dependencies="1531 1532"/>
+      <Unknown index="1916" dependencies="1531 1532"/>
+      <Unknown index="1917" dependencies="1531 1532"/>
+      <Unknown index="1918" dependencies="1531 1532"/>
+      <Unknown index="1919" dependencies="1535 1536"/>
+      <Unknown index="1920" dependencies="1535 1536"/>
+      <Unknown index="1921" dependencies="1535 1536"/>
+      <Unknown index="1922" dependencies="1535 1536"/>
+      <Unknown index="1923" dependencies="1539 1540"/>
+      <Unknown index="1924" dependencies="1539 1540"/>
+      <Unknown index="1925" dependencies="1539 1540"/>
+      <Unknown index="1926" dependencies="1539 1540"/>
+      <Unknown index="1927" dependencies="1543 1544"/>
+      <Unknown index="1928" dependencies="1543 1544"/>
+      <Unknown index="1929" dependencies="1543 1544"/>
+      <Unknown index="1930" dependencies="1543 1544"/>
+      <Unknown index="1931" dependencies="1547 1548"/>
+      <Unknown index="1932" dependencies="1547 1548"/>
+      <Unknown index="1933" dependencies="1547 1548"/>
+      <Unknown index="1934" dependencies="1547 1548"/>
+      <Unknown index="1935" dependencies="1551 1552"/>
+      <Unknown index="1936" dependencies="1551 1552"/>
+      <Unknown index="1937" dependencies="1551 1552"/>
+      <Unknown index="1938" dependencies="1551 1552"/>
+      <Unknown index="1939" dependencies="1555 1556"/>
+      <Unknown index="1940" dependencies="1555 1556"/>
+      <Unknown index="1941" dependencies="1555 1556"/>
+      <Unknown index="1942" dependencies="1555 1556"/>
+      <Unknown index="1943" dependencies="1559 1560"/>
+      <Unknown index="1944" dependencies="1559 1560"/>
+      <Unknown index="1945" dependencies="1559 1560"/>
+      <Unknown index="1946" dependencies="1559 1560"/>
+      <Unknown index="1947" dependencies="1563 1564"/>
+      <Unknown index="1948" dependencies="1563 1564"/>
+      <Unknown index="1949" dependencies="1563 1564"/>
+      <Unknown index="1950" dependencies="1563 1564"/>
+      <Unknown index="1951" dependencies="1567 1568"/>
+      <Unknown index="1952" dependencies="1567 1568"/>
+      <Unknown index="1953" dependencies="1567 1568"/>
+      <Unknown index="1954" dependencies="1567 1568"/>
+      <Unknown index="1955" dependencies="1571 1572"/>
+      <Unknown index="1956" dependencies="1571 1572"/>
+      <Unknown index="1957" dependencies="1571 1572"/>
+      <Unknown index="1958" dependencies="1571 1572"/>
+      <Unknown index="1959" dependencies="1575 1576"/>
+      <Unknown index="1960" dependencies="1575 1576"/>
+      <Unknown index="1961" dependencies="1575 1576"/>
+      <Unknown index="1962" dependencies="1575 1576"/>
+      <Unknown index="1963" dependencies="1579 1580"/>
+      <Unknown index="1964" dependencies="1579 1580"/>
+      <Unknown index="1965" dependencies="1579 1580"/>
+      <Unknown index="1966" dependencies="1579 1580"/>
+      <Unknown index="1967" dependencies="1583 1584"/>
+      <Unknown index="1968" dependencies="1583 1584"/>
+      <Unknown index="1969" dependencies="1583 1584"/>
+      <Unknown index="1970" dependencies="1583 1584"/>
+      <Unknown index="1971" dependencies="1587 1588"/>
+      <Unknown index="1972" dependencies="1587 1588"/>
+      <Unknown index="1973" dependencies="1587 1588"/>
+      <Unknown index="1974" dependencies="1587 1588"/>
+      <Unknown index="1975" dependencies="1591 1592"/>
+      <Unknown index="1976" dependencies="1591 1592"/>
+      <Unknown index="1977" dependencies="1591 1592"/>
+      <Unknown index="1978" dependencies="1591 1592"/>
+      <Unknown index="1979" dependencies="1595 1596"/>
+      <Unknown index="1980" dependencies="1595 1596"/>
+      <Unknown index="1981" dependencies="1595 1596"/>
+      <Unknown index="1982" dependencies="1595 1596"/>
+      <Unknown index="1983" dependencies="1599 1600"/>
+      <Unknown index="1984" dependencies="1599 1600"/>
+      <Unknown index="1985" dependencies="1599 1600"/>
+      <Unknown index="1986" dependencies="1599 1600"/>
+      <Unknown index="1987" dependencies="1603 1604"/>
+      <Unknown index="1988" dependencies="1603 1604"/>
+      <Unknown index="1989" dependencies="1603 1604"/>
+      <Unknown index="1990" dependencies="1603 1604"/>
+      <Unknown index="1991" dependencies="1607 1608"/>
+      <Unknown index="1992" dependencies="1607 1608"/>
+      <Unknown index="1993" dependencies="1607 1608"/>
+      <Unknown index="1994" dependencies="1607 1608"/>
+      <Unknown index="1995" dependencies="1611 1612"/>
+      <Unknown index="1996" dependencies="1611 1612"/>
+      <Unknown index="1997" dependencies="1611 1612"/>
+      <Unknown index="1998" dependencies="1611 1612"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="226"/>
@@ -2874,6 +4123,390 @@
       <Unknown index="1132"/>
       <Unknown index="1133"/>
       <Unknown index="1134"/>
+      <Unknown index="1615"/>
+      <Unknown index="1616"/>
+      <Unknown index="1617"/>
+      <Unknown index="1618"/>
+      <Unknown index="1619"/>
+      <Unknown index="1620"/>
+      <Unknown index="1621"/>
+      <Unknown index="1622"/>
+      <Unknown index="1623"/>
+      <Unknown index="1624"/>
+      <Unknown index="1625"/>
+      <Unknown index="1626"/>
+      <Unknown index="1627"/>
+      <Unknown index="1628"/>
+      <Unknown index="1629"/>
+      <Unknown index="1630"/>
+      <Unknown index="1631"/>
+      <Unknown index="1632"/>
+      <Unknown index="1633"/>
+      <Unknown index="1634"/>
+      <Unknown index="1635"/>
+      <Unknown index="1636"/>
+      <Unknown index="1637"/>
+      <Unknown index="1638"/>
+      <Unknown index="1639"/>
+      <Unknown index="1640"/>
+      <Unknown index="1641"/>
+      <Unknown index="1642"/>
+      <Unknown index="1643"/>
+      <Unknown index="1644"/>
+      <Unknown index="1645"/>
+      <Unknown index="1646"/>
+      <Unknown index="1647"/>
+      <Unknown index="1648"/>
+      <Unknown index="1649"/>
+      <Unknown index="1650"/>
+      <Unknown index="1651"/>
+      <Unknown index="1652"/>
+      <Unknown index="1653"/>
+      <Unknown index="1654"/>
+      <Unknown index="1655"/>
+      <Unknown index="1656"/>
+      <Unknown index="1657"/>
+      <Unknown index="1658"/>
+      <Unknown index="1659"/>
+      <Unknown index="1660"/>
+      <Unknown index="1661"/>
+      <Unknown index="1662"/>
+      <Unknown index="1663"/>
+      <Unknown index="1664"/>
+      <Unknown index="1665"/>
+      <Unknown index="1666"/>
+      <Unknown index="1667"/>
+      <Unknown index="1668"/>
+      <Unknown index="1669"/>
+      <Unknown index="1670"/>
+      <Unknown index="1671"/>
+      <Unknown index="1672"/>
+      <Unknown index="1673"/>
+      <Unknown index="1674"/>
+      <Unknown index="1675"/>
+      <Unknown index="1676"/>
+      <Unknown index="1677"/>
+      <Unknown index="1678"/>
+      <Unknown index="1679"/>
+      <Unknown index="1680"/>
+      <Unknown index="1681"/>
+      <Unknown index="1682"/>
+      <Unknown index="1683"/>
+      <Unknown index="1684"/>
+      <Unknown index="1685"/>
+      <Unknown index="1686"/>
+      <Unknown index="1687"/>
+      <Unknown index="1688"/>
+      <Unknown index="1689"/>
+      <Unknown index="1690"/>
+      <Unknown index="1691"/>
+      <Unknown index="1692"/>
+      <Unknown index="1693"/>
+      <Unknown index="1694"/>
+      <Unknown index="1695"/>
+      <Unknown index="1696"/>
+      <Unknown index="1697"/>
+      <Unknown index="1698"/>
+      <Unknown index="1699"/>
+      <Unknown index="1700"/>
+      <Unknown index="1701"/>
+      <Unknown index="1702"/>
+      <Unknown index="1703"/>
+      <Unknown index="1704"/>
+      <Unknown index="1705"/>
+      <Unknown index="1706"/>
+      <Unknown index="1707"/>
+      <Unknown index="1708"/>
+      <Unknown index="1709"/>
+      <Unknown index="1710"/>
+      <Unknown index="1711"/>
+      <Unknown index="1712"/>
+      <Unknown index="1713"/>
+      <Unknown index="1714"/>
+      <Unknown index="1715"/>
+      <Unknown index="1716"/>
+      <Unknown index="1717"/>
+      <Unknown index="1718"/>
+      <Unknown index="1719"/>
+      <Unknown index="1720"/>
+      <Unknown index="1721"/>
+      <Unknown index="1722"/>
+      <Unknown index="1723"/>
+      <Unknown index="1724"/>
+      <Unknown index="1725"/>
+      <Unknown index="1726"/>
+      <Unknown index="1727"/>
+      <Unknown index="1728"/>
+      <Unknown index="1729"/>
+      <Unknown index="1730"/>
+      <Unknown index="1731"/>
+      <Unknown index="1732"/>
+      <Unknown index="1733"/>
+      <Unknown index="1734"/>
+      <Unknown index="1735"/>
+      <Unknown index="1736"/>
+      <Unknown index="1737"/>
+      <Unknown index="1738"/>
+      <Unknown index="1739"/>
+      <Unknown index="1740"/>
+      <Unknown index="1741"/>
+      <Unknown index="1742"/>
+      <Unknown index="1743"/>
+      <Unknown index="1744"/>
+      <Unknown index="1745"/>
+      <Unknown index="1746"/>
+      <Unknown index="1747"/>
+      <Unknown index="1748"/>
+      <Unknown index="1749"/>
+      <Unknown index="1750"/>
+      <Unknown index="1751"/>
+      <Unknown index="1752"/>
+      <Unknown index="1753"/>
+      <Unknown index="1754"/>
+      <Unknown index="1755"/>
+      <Unknown index="1756"/>
+      <Unknown index="1757"/>
+      <Unknown index="1758"/>
+      <Unknown index="1759"/>
+      <Unknown index="1760"/>
+      <Unknown index="1761"/>
+      <Unknown index="1762"/>
+      <Unknown index="1763"/>
+      <Unknown index="1764"/>
+      <Unknown index="1765"/>
+      <Unknown index="1766"/>
+      <Unknown index="1767"/>
+      <Unknown index="1768"/>
+      <Unknown index="1769"/>
+      <Unknown index="1770"/>
+      <Unknown index="1771"/>
+      <Unknown index="1772"/>
+      <Unknown index="1773"/>
+      <Unknown index="1774"/>
+      <Unknown index="1775"/>
+      <Unknown index="1776"/>
+      <Unknown index="1777"/>
+      <Unknown index="1778"/>
+      <Unknown index="1779"/>
+      <Unknown index="1780"/>
+      <Unknown index="1781"/>
+      <Unknown index="1782"/>
+      <Unknown index="1783"/>
+      <Unknown index="1784"/>
+      <Unknown index="1785"/>
+      <Unknown index="1786"/>
+      <Unknown index="1787"/>
+      <Unknown index="1788"/>
+      <Unknown index="1789"/>
+      <Unknown index="1790"/>
+      <Unknown index="1791"/>
+      <Unknown index="1792"/>
+      <Unknown index="1793"/>
+      <Unknown index="1794"/>
+      <Unknown index="1795"/>
+      <Unknown index="1796"/>
+      <Unknown index="1797"/>
+      <Unknown index="1798"/>
+      <Unknown index="1799"/>
+      <Unknown index="1800"/>
+      <Unknown index="1801"/>
+      <Unknown index="1802"/>
+      <Unknown index="1803"/>
+      <Unknown index="1804"/>
+      <Unknown index="1805"/>
+      <Unknown index="1806"/>
+      <Unknown index="1807"/>
+      <Unknown index="1808"/>
+      <Unknown index="1809"/>
+      <Unknown index="1810"/>
+      <Unknown index="1811"/>
+      <Unknown index="1812"/>
+      <Unknown index="1813"/>
+      <Unknown index="1814"/>
+      <Unknown index="1815"/>
+      <Unknown index="1816"/>
+      <Unknown index="1817"/>
+      <Unknown index="1818"/>
+      <Unknown index="1819"/>
+      <Unknown index="1820"/>
+      <Unknown index="1821"/>
+      <Unknown index="1822"/>
+      <Unknown index="1823"/>
+      <Unknown index="1824"/>
+      <Unknown index="1825"/>
+      <Unknown index="1826"/>
+      <Unknown index="1827"/>
+      <Unknown index="1828"/>
+      <Unknown index="1829"/>
+      <Unknown index="1830"/>
+      <Unknown index="1831"/>
+      <Unknown index="1832"/>
+      <Unknown index="1833"/>
+      <Unknown index="1834"/>
+      <Unknown index="1835"/>
+      <Unknown index="1836"/>
+      <Unknown index="1837"/>
+      <Unknown index="1838"/>
+      <Unknown index="1839"/>
+      <Unknown index="1840"/>
+      <Unknown index="1841"/>
+      <Unknown index="1842"/>
+      <Unknown index="1843"/>
+      <Unknown index="1844"/>
+      <Unknown index="1845"/>
+      <Unknown index="1846"/>
+      <Unknown index="1847"/>
+      <Unknown index="1848"/>
+      <Unknown index="1849"/>
+      <Unknown index="1850"/>
+      <Unknown index="1851"/>
+      <Unknown index="1852"/>
+      <Unknown index="1853"/>
+      <Unknown index="1854"/>
+      <Unknown index="1855"/>
+      <Unknown index="1856"/>
+      <Unknown index="1857"/>
+      <Unknown index="1858"/>
+      <Unknown index="1859"/>
+      <Unknown index="1860"/>
+      <Unknown index="1861"/>
+      <Unknown index="1862"/>
+      <Unknown index="1863"/>
+      <Unknown index="1864"/>
+      <Unknown index="1865"/>
+      <Unknown index="1866"/>
+      <Unknown index="1867"/>
+      <Unknown index="1868"/>
+      <Unknown index="1869"/>
+      <Unknown index="1870"/>
+      <Unknown index="1871"/>
+      <Unknown index="1872"/>
+      <Unknown index="1873"/>
+      <Unknown index="1874"/>
+      <Unknown index="1875"/>
+      <Unknown index="1876"/>
+      <Unknown index="1877"/>
+      <Unknown index="1878"/>
+      <Unknown index="1879"/>
+      <Unknown index="1880"/>
+      <Unknown index="1881"/>
+      <Unknown index="1882"/>
+      <Unknown index="1883"/>
+      <Unknown index="1884"/>
+      <Unknown index="1885"/>
+      <Unknown index="1886"/>
+      <Unknown index="1887"/>
+      <Unknown index="1888"/>
+      <Unknown index="1889"/>
+      <Unknown index="1890"/>
+      <Unknown index="1891"/>
+      <Unknown index="1892"/>
+      <Unknown index="1893"/>
+      <Unknown index="1894"/>
+      <Unknown index="1895"/>
+      <Unknown index="1896"/>
+      <Unknown index="1897"/>
+      <Unknown index="1898"/>
+      <Unknown index="1899"/>
+      <Unknown index="1900"/>
+      <Unknown index="1901"/>
+      <Unknown index="1902"/>
+      <Unknown index="1903"/>
+      <Unknown index="1904"/>
+      <Unknown index="1905"/>
+      <Unknown index="1906"/>
+      <Unknown index="1907"/>
+      <Unknown index="1908"/>
+      <Unknown index="1909"/>
+      <Unknown index="1910"/>
+      <Unknown index="1911"/>
+      <Unknown index="1912"/>
+      <Unknown index="1913"/>
+      <Unknown index="1914"/>
+      <Unknown index="1915"/>
+      <Unknown index="1916"/>
+      <Unknown index="1917"/>
+      <Unknown index="1918"/>
+      <Unknown index="1919"/>
+      <Unknown index="1920"/>
+      <Unknown index="1921"/>
+      <Unknown index="1922"/>
+      <Unknown index="1923"/>
+      <Unknown index="1924"/>
+      <Unknown index="1925"/>
+      <Unknown index="1926"/>
+      <Unknown index="1927"/>
+      <Unknown index="1928"/>
+      <Unknown index="1929"/>
+      <Unknown index="1930"/>
+      <Unknown index="1931"/>
+      <Unknown index="1932"/>
+      <Unknown index="1933"/>
+      <Unknown index="1934"/>
+      <Unknown index="1935"/>
+      <Unknown index="1936"/>
+      <Unknown index="1937"/>
+      <Unknown index="1938"/>
+      <Unknown index="1939"/>
+      <Unknown index="1940"/>
+      <Unknown index="1941"/>
+      <Unknown index="1942"/>
+      <Unknown index="1943"/>
+      <Unknown index="1944"/>
+      <Unknown index="1945"/>
+      <Unknown index="1946"/>
+      <Unknown index="1947"/>
+      <Unknown index="1948"/>
+      <Unknown index="1949"/>
+      <Unknown index="1950"/>
+      <Unknown index="1951"/>
+      <Unknown index="1952"/>
+      <Unknown index="1953"/>
+      <Unknown index="1954"/>
+      <Unknown index="1955"/>
+      <Unknown index="1956"/>
+      <Unknown index="1957"/>
+      <Unknown index="1958"/>
+      <Unknown index="1959"/>
+      <Unknown index="1960"/>
+      <Unknown index="1961"/>
+      <Unknown index="1962"/>
+      <Unknown index="1963"/>
+      <Unknown index="1964"/>
+      <Unknown index="1965"/>
+      <Unknown index="1966"/>
+      <Unknown index="1967"/>
+      <Unknown index="1968"/>
+      <Unknown index="1969"/>
+      <Unknown index="1970"/>
+      <Unknown index="1971"/>
+      <Unknown index="1972"/>
+      <Unknown index="1973"/>
+      <Unknown index="1974"/>
+      <Unknown index="1975"/>
+      <Unknown index="1976"/>
+      <Unknown index="1977"/>
+      <Unknown index="1978"/>
+      <Unknown index="1979"/>
+      <Unknown index="1980"/>
+      <Unknown index="1981"/>
+      <Unknown index="1982"/>
+      <Unknown index="1983"/>
+      <Unknown index="1984"/>
+      <Unknown index="1985"/>
+      <Unknown index="1986"/>
+      <Unknown index="1987"/>
+      <Unknown index="1988"/>
+      <Unknown index="1989"/>
+      <Unknown index="1990"/>
+      <Unknown index="1991"/>
+      <Unknown index="1992"/>
+      <Unknown index="1993"/>
+      <Unknown index="1994"/>
+      <Unknown index="1995"/>
+      <Unknown index="1996"/>
+      <Unknown index="1997"/>
+      <Unknown index="1998"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

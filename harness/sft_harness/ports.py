@@ -89,7 +89,7 @@ CONTACT_GROUPS: tuple[PortGroup, ...] = (
 CONTACT_SIGNALS: tuple[Signal, ...] = tuple(s for g in CONTACT_GROUPS for s in g.signals)
 
 #: Most wheels a run may have in all (the tunnel's contact count, interface.md).
-MAX_CONTACTS = 32
+MAX_CONTACTS = 128
 
 
 def wheel_name(k: int, suffix: str) -> str:

@@ -143,7 +143,7 @@ def plan(cfg: Config) -> Plan:
     reach the tunnel) or :class:`ports.PortContractError` (a vehicle that does not meet
     the contract)."""
     notes: list[str] = []
-    vehicle_fmus, vehicle_mds, checks, vparams = _plan_vehicles(cfg)
+    vehicle_fmus, vehicle_mds, checks, vparams = _plan_vehicles(cfg, notes)
     tunnel_fmu, tunnel_md, tnames, tparams, length, n_contacts = _plan_tunnel(cfg, notes)
     side = _irregularity_side(cfg, checks, notes)
     r = cfg.run
@@ -160,7 +160,7 @@ def plan(cfg: Config) -> Plan:
                 t0=t0, h=h, n_steps=n_steps, record_every=every, n_contacts=n_contacts, notes=notes)
 
 
-def _plan_vehicles(cfg: Config):
+def _plan_vehicles(cfg: Config, notes: list[str]):
     """Each vehicle type a train uses: its FMU, modelDescription, port check, parameters."""
     vehicle_fmus, vehicle_mds, checks, vparams = {}, {}, {}, {}
     for name in sorted({tr.vehicle for tr in cfg.trains}):
@@ -238,7 +238,7 @@ def _place_cars(cfg: Config, length: float, checks, vehicle_mds, vparams, n_cont
     wheels = sum(tr.cars * n_w for tr, _, n_w in trains)
     if wheels > n_contacts:
         raise ConfigError(f"[[trains]]: {wheels} wheels in all, but the tunnel has"
-                          f" {n_contacts} contacts (interface.md: 4 wheels x 8 cars)")
+                          f" {n_contacts} contacts (its contact[k] ports, docs/interface.md)")
     window = cfg.comfort.window
     cars, next_contact = [], 1
     for tr, params, n_w in trains:

@@ -17,8 +17,9 @@ pub mod md {
 }
 use md::vars::*;
 
-/// Contact ports of the interface (4 wheels x 8 cars).
-pub const CONTACTS: usize = 32;
+/// Contact ports of the interface: two 16-car trains of 4 axles crossing on the two
+/// tracks (2 x 16 x 4; docs/interface.md).
+pub const CONTACTS: usize = 128;
 /// Monitor stations and profile stations the interface exposes.
 pub const MONITORS: usize = 3;
 pub const PROFILE_POINTS: usize = 41;
