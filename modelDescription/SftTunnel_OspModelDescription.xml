@@ -338,6 +338,870 @@
     <LinearVelocity name="contact[32].lateral.rate">
       <Variable ref="contact[32].vy" unit="m/s" />
     </LinearVelocity>
+    <LinearVelocity name="contact[33].speed">
+      <Variable ref="contact[33].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[33].vertical.rate">
+      <Variable ref="contact[33].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[33].lateral.rate">
+      <Variable ref="contact[33].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[34].speed">
+      <Variable ref="contact[34].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[34].vertical.rate">
+      <Variable ref="contact[34].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[34].lateral.rate">
+      <Variable ref="contact[34].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[35].speed">
+      <Variable ref="contact[35].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[35].vertical.rate">
+      <Variable ref="contact[35].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[35].lateral.rate">
+      <Variable ref="contact[35].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[36].speed">
+      <Variable ref="contact[36].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[36].vertical.rate">
+      <Variable ref="contact[36].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[36].lateral.rate">
+      <Variable ref="contact[36].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[37].speed">
+      <Variable ref="contact[37].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[37].vertical.rate">
+      <Variable ref="contact[37].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[37].lateral.rate">
+      <Variable ref="contact[37].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[38].speed">
+      <Variable ref="contact[38].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[38].vertical.rate">
+      <Variable ref="contact[38].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[38].lateral.rate">
+      <Variable ref="contact[38].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[39].speed">
+      <Variable ref="contact[39].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[39].vertical.rate">
+      <Variable ref="contact[39].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[39].lateral.rate">
+      <Variable ref="contact[39].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[40].speed">
+      <Variable ref="contact[40].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[40].vertical.rate">
+      <Variable ref="contact[40].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[40].lateral.rate">
+      <Variable ref="contact[40].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[41].speed">
+      <Variable ref="contact[41].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[41].vertical.rate">
+      <Variable ref="contact[41].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[41].lateral.rate">
+      <Variable ref="contact[41].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[42].speed">
+      <Variable ref="contact[42].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[42].vertical.rate">
+      <Variable ref="contact[42].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[42].lateral.rate">
+      <Variable ref="contact[42].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[43].speed">
+      <Variable ref="contact[43].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[43].vertical.rate">
+      <Variable ref="contact[43].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[43].lateral.rate">
+      <Variable ref="contact[43].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[44].speed">
+      <Variable ref="contact[44].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[44].vertical.rate">
+      <Variable ref="contact[44].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[44].lateral.rate">
+      <Variable ref="contact[44].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[45].speed">
+      <Variable ref="contact[45].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[45].vertical.rate">
+      <Variable ref="contact[45].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[45].lateral.rate">
+      <Variable ref="contact[45].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[46].speed">
+      <Variable ref="contact[46].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[46].vertical.rate">
+      <Variable ref="contact[46].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[46].lateral.rate">
+      <Variable ref="contact[46].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[47].speed">
+      <Variable ref="contact[47].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[47].vertical.rate">
+      <Variable ref="contact[47].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[47].lateral.rate">
+      <Variable ref="contact[47].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[48].speed">
+      <Variable ref="contact[48].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[48].vertical.rate">
+      <Variable ref="contact[48].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[48].lateral.rate">
+      <Variable ref="contact[48].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[49].speed">
+      <Variable ref="contact[49].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[49].vertical.rate">
+      <Variable ref="contact[49].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[49].lateral.rate">
+      <Variable ref="contact[49].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[50].speed">
+      <Variable ref="contact[50].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[50].vertical.rate">
+      <Variable ref="contact[50].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[50].lateral.rate">
+      <Variable ref="contact[50].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[51].speed">
+      <Variable ref="contact[51].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[51].vertical.rate">
+      <Variable ref="contact[51].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[51].lateral.rate">
+      <Variable ref="contact[51].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[52].speed">
+      <Variable ref="contact[52].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[52].vertical.rate">
+      <Variable ref="contact[52].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[52].lateral.rate">
+      <Variable ref="contact[52].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[53].speed">
+      <Variable ref="contact[53].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[53].vertical.rate">
+      <Variable ref="contact[53].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[53].lateral.rate">
+      <Variable ref="contact[53].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[54].speed">
+      <Variable ref="contact[54].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[54].vertical.rate">
+      <Variable ref="contact[54].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[54].lateral.rate">
+      <Variable ref="contact[54].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[55].speed">
+      <Variable ref="contact[55].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[55].vertical.rate">
+      <Variable ref="contact[55].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[55].lateral.rate">
+      <Variable ref="contact[55].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[56].speed">
+      <Variable ref="contact[56].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[56].vertical.rate">
+      <Variable ref="contact[56].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[56].lateral.rate">
+      <Variable ref="contact[56].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[57].speed">
+      <Variable ref="contact[57].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[57].vertical.rate">
+      <Variable ref="contact[57].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[57].lateral.rate">
+      <Variable ref="contact[57].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[58].speed">
+      <Variable ref="contact[58].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[58].vertical.rate">
+      <Variable ref="contact[58].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[58].lateral.rate">
+      <Variable ref="contact[58].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[59].speed">
+      <Variable ref="contact[59].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[59].vertical.rate">
+      <Variable ref="contact[59].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[59].lateral.rate">
+      <Variable ref="contact[59].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[60].speed">
+      <Variable ref="contact[60].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[60].vertical.rate">
+      <Variable ref="contact[60].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[60].lateral.rate">
+      <Variable ref="contact[60].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[61].speed">
+      <Variable ref="contact[61].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[61].vertical.rate">
+      <Variable ref="contact[61].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[61].lateral.rate">
+      <Variable ref="contact[61].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[62].speed">
+      <Variable ref="contact[62].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[62].vertical.rate">
+      <Variable ref="contact[62].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[62].lateral.rate">
+      <Variable ref="contact[62].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[63].speed">
+      <Variable ref="contact[63].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[63].vertical.rate">
+      <Variable ref="contact[63].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[63].lateral.rate">
+      <Variable ref="contact[63].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[64].speed">
+      <Variable ref="contact[64].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[64].vertical.rate">
+      <Variable ref="contact[64].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[64].lateral.rate">
+      <Variable ref="contact[64].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[65].speed">
+      <Variable ref="contact[65].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[65].vertical.rate">
+      <Variable ref="contact[65].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[65].lateral.rate">
+      <Variable ref="contact[65].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[66].speed">
+      <Variable ref="contact[66].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[66].vertical.rate">
+      <Variable ref="contact[66].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[66].lateral.rate">
+      <Variable ref="contact[66].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[67].speed">
+      <Variable ref="contact[67].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[67].vertical.rate">
+      <Variable ref="contact[67].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[67].lateral.rate">
+      <Variable ref="contact[67].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[68].speed">
+      <Variable ref="contact[68].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[68].vertical.rate">
+      <Variable ref="contact[68].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[68].lateral.rate">
+      <Variable ref="contact[68].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[69].speed">
+      <Variable ref="contact[69].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[69].vertical.rate">
+      <Variable ref="contact[69].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[69].lateral.rate">
+      <Variable ref="contact[69].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[70].speed">
+      <Variable ref="contact[70].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[70].vertical.rate">
+      <Variable ref="contact[70].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[70].lateral.rate">
+      <Variable ref="contact[70].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[71].speed">
+      <Variable ref="contact[71].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[71].vertical.rate">
+      <Variable ref="contact[71].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[71].lateral.rate">
+      <Variable ref="contact[71].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[72].speed">
+      <Variable ref="contact[72].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[72].vertical.rate">
+      <Variable ref="contact[72].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[72].lateral.rate">
+      <Variable ref="contact[72].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[73].speed">
+      <Variable ref="contact[73].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[73].vertical.rate">
+      <Variable ref="contact[73].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[73].lateral.rate">
+      <Variable ref="contact[73].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[74].speed">
+      <Variable ref="contact[74].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[74].vertical.rate">
+      <Variable ref="contact[74].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[74].lateral.rate">
+      <Variable ref="contact[74].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[75].speed">
+      <Variable ref="contact[75].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[75].vertical.rate">
+      <Variable ref="contact[75].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[75].lateral.rate">
+      <Variable ref="contact[75].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[76].speed">
+      <Variable ref="contact[76].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[76].vertical.rate">
+      <Variable ref="contact[76].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[76].lateral.rate">
+      <Variable ref="contact[76].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[77].speed">
+      <Variable ref="contact[77].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[77].vertical.rate">
+      <Variable ref="contact[77].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[77].lateral.rate">
+      <Variable ref="contact[77].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[78].speed">
+      <Variable ref="contact[78].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[78].vertical.rate">
+      <Variable ref="contact[78].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[78].lateral.rate">
+      <Variable ref="contact[78].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[79].speed">
+      <Variable ref="contact[79].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[79].vertical.rate">
+      <Variable ref="contact[79].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[79].lateral.rate">
+      <Variable ref="contact[79].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[80].speed">
+      <Variable ref="contact[80].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[80].vertical.rate">
+      <Variable ref="contact[80].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[80].lateral.rate">
+      <Variable ref="contact[80].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[81].speed">
+      <Variable ref="contact[81].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[81].vertical.rate">
+      <Variable ref="contact[81].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[81].lateral.rate">
+      <Variable ref="contact[81].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[82].speed">
+      <Variable ref="contact[82].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[82].vertical.rate">
+      <Variable ref="contact[82].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[82].lateral.rate">
+      <Variable ref="contact[82].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[83].speed">
+      <Variable ref="contact[83].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[83].vertical.rate">
+      <Variable ref="contact[83].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[83].lateral.rate">
+      <Variable ref="contact[83].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[84].speed">
+      <Variable ref="contact[84].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[84].vertical.rate">
+      <Variable ref="contact[84].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[84].lateral.rate">
+      <Variable ref="contact[84].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[85].speed">
+      <Variable ref="contact[85].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[85].vertical.rate">
+      <Variable ref="contact[85].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[85].lateral.rate">
+      <Variable ref="contact[85].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[86].speed">
+      <Variable ref="contact[86].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[86].vertical.rate">
+      <Variable ref="contact[86].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[86].lateral.rate">
+      <Variable ref="contact[86].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[87].speed">
+      <Variable ref="contact[87].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[87].vertical.rate">
+      <Variable ref="contact[87].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[87].lateral.rate">
+      <Variable ref="contact[87].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[88].speed">
+      <Variable ref="contact[88].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[88].vertical.rate">
+      <Variable ref="contact[88].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[88].lateral.rate">
+      <Variable ref="contact[88].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[89].speed">
+      <Variable ref="contact[89].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[89].vertical.rate">
+      <Variable ref="contact[89].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[89].lateral.rate">
+      <Variable ref="contact[89].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[90].speed">
+      <Variable ref="contact[90].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[90].vertical.rate">
+      <Variable ref="contact[90].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[90].lateral.rate">
+      <Variable ref="contact[90].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[91].speed">
+      <Variable ref="contact[91].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[91].vertical.rate">
+      <Variable ref="contact[91].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[91].lateral.rate">
+      <Variable ref="contact[91].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[92].speed">
+      <Variable ref="contact[92].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[92].vertical.rate">
+      <Variable ref="contact[92].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[92].lateral.rate">
+      <Variable ref="contact[92].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[93].speed">
+      <Variable ref="contact[93].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[93].vertical.rate">
+      <Variable ref="contact[93].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[93].lateral.rate">
+      <Variable ref="contact[93].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[94].speed">
+      <Variable ref="contact[94].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[94].vertical.rate">
+      <Variable ref="contact[94].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[94].lateral.rate">
+      <Variable ref="contact[94].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[95].speed">
+      <Variable ref="contact[95].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[95].vertical.rate">
+      <Variable ref="contact[95].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[95].lateral.rate">
+      <Variable ref="contact[95].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[96].speed">
+      <Variable ref="contact[96].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[96].vertical.rate">
+      <Variable ref="contact[96].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[96].lateral.rate">
+      <Variable ref="contact[96].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[97].speed">
+      <Variable ref="contact[97].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[97].vertical.rate">
+      <Variable ref="contact[97].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[97].lateral.rate">
+      <Variable ref="contact[97].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[98].speed">
+      <Variable ref="contact[98].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[98].vertical.rate">
+      <Variable ref="contact[98].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[98].lateral.rate">
+      <Variable ref="contact[98].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[99].speed">
+      <Variable ref="contact[99].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[99].vertical.rate">
+      <Variable ref="contact[99].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[99].lateral.rate">
+      <Variable ref="contact[99].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[100].speed">
+      <Variable ref="contact[100].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[100].vertical.rate">
+      <Variable ref="contact[100].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[100].lateral.rate">
+      <Variable ref="contact[100].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[101].speed">
+      <Variable ref="contact[101].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[101].vertical.rate">
+      <Variable ref="contact[101].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[101].lateral.rate">
+      <Variable ref="contact[101].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[102].speed">
+      <Variable ref="contact[102].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[102].vertical.rate">
+      <Variable ref="contact[102].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[102].lateral.rate">
+      <Variable ref="contact[102].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[103].speed">
+      <Variable ref="contact[103].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[103].vertical.rate">
+      <Variable ref="contact[103].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[103].lateral.rate">
+      <Variable ref="contact[103].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[104].speed">
+      <Variable ref="contact[104].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[104].vertical.rate">
+      <Variable ref="contact[104].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[104].lateral.rate">
+      <Variable ref="contact[104].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[105].speed">
+      <Variable ref="contact[105].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[105].vertical.rate">
+      <Variable ref="contact[105].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[105].lateral.rate">
+      <Variable ref="contact[105].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[106].speed">
+      <Variable ref="contact[106].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[106].vertical.rate">
+      <Variable ref="contact[106].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[106].lateral.rate">
+      <Variable ref="contact[106].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[107].speed">
+      <Variable ref="contact[107].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[107].vertical.rate">
+      <Variable ref="contact[107].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[107].lateral.rate">
+      <Variable ref="contact[107].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[108].speed">
+      <Variable ref="contact[108].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[108].vertical.rate">
+      <Variable ref="contact[108].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[108].lateral.rate">
+      <Variable ref="contact[108].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[109].speed">
+      <Variable ref="contact[109].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[109].vertical.rate">
+      <Variable ref="contact[109].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[109].lateral.rate">
+      <Variable ref="contact[109].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[110].speed">
+      <Variable ref="contact[110].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[110].vertical.rate">
+      <Variable ref="contact[110].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[110].lateral.rate">
+      <Variable ref="contact[110].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[111].speed">
+      <Variable ref="contact[111].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[111].vertical.rate">
+      <Variable ref="contact[111].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[111].lateral.rate">
+      <Variable ref="contact[111].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[112].speed">
+      <Variable ref="contact[112].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[112].vertical.rate">
+      <Variable ref="contact[112].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[112].lateral.rate">
+      <Variable ref="contact[112].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[113].speed">
+      <Variable ref="contact[113].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[113].vertical.rate">
+      <Variable ref="contact[113].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[113].lateral.rate">
+      <Variable ref="contact[113].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[114].speed">
+      <Variable ref="contact[114].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[114].vertical.rate">
+      <Variable ref="contact[114].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[114].lateral.rate">
+      <Variable ref="contact[114].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[115].speed">
+      <Variable ref="contact[115].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[115].vertical.rate">
+      <Variable ref="contact[115].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[115].lateral.rate">
+      <Variable ref="contact[115].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[116].speed">
+      <Variable ref="contact[116].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[116].vertical.rate">
+      <Variable ref="contact[116].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[116].lateral.rate">
+      <Variable ref="contact[116].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[117].speed">
+      <Variable ref="contact[117].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[117].vertical.rate">
+      <Variable ref="contact[117].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[117].lateral.rate">
+      <Variable ref="contact[117].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[118].speed">
+      <Variable ref="contact[118].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[118].vertical.rate">
+      <Variable ref="contact[118].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[118].lateral.rate">
+      <Variable ref="contact[118].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[119].speed">
+      <Variable ref="contact[119].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[119].vertical.rate">
+      <Variable ref="contact[119].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[119].lateral.rate">
+      <Variable ref="contact[119].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[120].speed">
+      <Variable ref="contact[120].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[120].vertical.rate">
+      <Variable ref="contact[120].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[120].lateral.rate">
+      <Variable ref="contact[120].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[121].speed">
+      <Variable ref="contact[121].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[121].vertical.rate">
+      <Variable ref="contact[121].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[121].lateral.rate">
+      <Variable ref="contact[121].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[122].speed">
+      <Variable ref="contact[122].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[122].vertical.rate">
+      <Variable ref="contact[122].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[122].lateral.rate">
+      <Variable ref="contact[122].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[123].speed">
+      <Variable ref="contact[123].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[123].vertical.rate">
+      <Variable ref="contact[123].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[123].lateral.rate">
+      <Variable ref="contact[123].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[124].speed">
+      <Variable ref="contact[124].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[124].vertical.rate">
+      <Variable ref="contact[124].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[124].lateral.rate">
+      <Variable ref="contact[124].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[125].speed">
+      <Variable ref="contact[125].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[125].vertical.rate">
+      <Variable ref="contact[125].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[125].lateral.rate">
+      <Variable ref="contact[125].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[126].speed">
+      <Variable ref="contact[126].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[126].vertical.rate">
+      <Variable ref="contact[126].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[126].lateral.rate">
+      <Variable ref="contact[126].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[127].speed">
+      <Variable ref="contact[127].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[127].vertical.rate">
+      <Variable ref="contact[127].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[127].lateral.rate">
+      <Variable ref="contact[127].vy" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[128].speed">
+      <Variable ref="contact[128].vx" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[128].vertical.rate">
+      <Variable ref="contact[128].vz" unit="m/s" />
+    </LinearVelocity>
+    <LinearVelocity name="contact[128].lateral.rate">
+      <Variable ref="contact[128].vy" unit="m/s" />
+    </LinearVelocity>
     <LinearVelocity name="monitor[1].velocity">
       <Variable ref="monitor[1].v_y" unit="m/s" />
       <Variable ref="monitor[1].v_z" unit="m/s" />
@@ -454,6 +1318,294 @@
     </LinearDisplacement>
     <LinearDisplacement name="contact[32].position">
       <Variable ref="contact[32].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[33].position">
+      <Variable ref="contact[33].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[34].position">
+      <Variable ref="contact[34].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[35].position">
+      <Variable ref="contact[35].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[36].position">
+      <Variable ref="contact[36].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[37].position">
+      <Variable ref="contact[37].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[38].position">
+      <Variable ref="contact[38].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[39].position">
+      <Variable ref="contact[39].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[40].position">
+      <Variable ref="contact[40].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[41].position">
+      <Variable ref="contact[41].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[42].position">
+      <Variable ref="contact[42].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[43].position">
+      <Variable ref="contact[43].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[44].position">
+      <Variable ref="contact[44].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[45].position">
+      <Variable ref="contact[45].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[46].position">
+      <Variable ref="contact[46].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[47].position">
+      <Variable ref="contact[47].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[48].position">
+      <Variable ref="contact[48].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[49].position">
+      <Variable ref="contact[49].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[50].position">
+      <Variable ref="contact[50].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[51].position">
+      <Variable ref="contact[51].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[52].position">
+      <Variable ref="contact[52].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[53].position">
+      <Variable ref="contact[53].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[54].position">
+      <Variable ref="contact[54].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[55].position">
+      <Variable ref="contact[55].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[56].position">
+      <Variable ref="contact[56].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[57].position">
+      <Variable ref="contact[57].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[58].position">
+      <Variable ref="contact[58].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[59].position">
+      <Variable ref="contact[59].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[60].position">
+      <Variable ref="contact[60].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[61].position">
+      <Variable ref="contact[61].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[62].position">
+      <Variable ref="contact[62].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[63].position">
+      <Variable ref="contact[63].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[64].position">
+      <Variable ref="contact[64].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[65].position">
+      <Variable ref="contact[65].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[66].position">
+      <Variable ref="contact[66].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[67].position">
+      <Variable ref="contact[67].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[68].position">
+      <Variable ref="contact[68].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[69].position">
+      <Variable ref="contact[69].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[70].position">
+      <Variable ref="contact[70].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[71].position">
+      <Variable ref="contact[71].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[72].position">
+      <Variable ref="contact[72].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[73].position">
+      <Variable ref="contact[73].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[74].position">
+      <Variable ref="contact[74].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[75].position">
+      <Variable ref="contact[75].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[76].position">
+      <Variable ref="contact[76].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[77].position">
+      <Variable ref="contact[77].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[78].position">
+      <Variable ref="contact[78].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[79].position">
+      <Variable ref="contact[79].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[80].position">
+      <Variable ref="contact[80].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[81].position">
+      <Variable ref="contact[81].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[82].position">
+      <Variable ref="contact[82].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[83].position">
+      <Variable ref="contact[83].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[84].position">
+      <Variable ref="contact[84].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[85].position">
+      <Variable ref="contact[85].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[86].position">
+      <Variable ref="contact[86].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[87].position">
+      <Variable ref="contact[87].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[88].position">
+      <Variable ref="contact[88].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[89].position">
+      <Variable ref="contact[89].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[90].position">
+      <Variable ref="contact[90].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[91].position">
+      <Variable ref="contact[91].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[92].position">
+      <Variable ref="contact[92].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[93].position">
+      <Variable ref="contact[93].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[94].position">
+      <Variable ref="contact[94].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[95].position">
+      <Variable ref="contact[95].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[96].position">
+      <Variable ref="contact[96].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[97].position">
+      <Variable ref="contact[97].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[98].position">
+      <Variable ref="contact[98].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[99].position">
+      <Variable ref="contact[99].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[100].position">
+      <Variable ref="contact[100].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[101].position">
+      <Variable ref="contact[101].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[102].position">
+      <Variable ref="contact[102].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[103].position">
+      <Variable ref="contact[103].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[104].position">
+      <Variable ref="contact[104].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[105].position">
+      <Variable ref="contact[105].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[106].position">
+      <Variable ref="contact[106].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[107].position">
+      <Variable ref="contact[107].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[108].position">
+      <Variable ref="contact[108].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[109].position">
+      <Variable ref="contact[109].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[110].position">
+      <Variable ref="contact[110].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[111].position">
+      <Variable ref="contact[111].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[112].position">
+      <Variable ref="contact[112].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[113].position">
+      <Variable ref="contact[113].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[114].position">
+      <Variable ref="contact[114].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[115].position">
+      <Variable ref="contact[115].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[116].position">
+      <Variable ref="contact[116].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[117].position">
+      <Variable ref="contact[117].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[118].position">
+      <Variable ref="contact[118].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[119].position">
+      <Variable ref="contact[119].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[120].position">
+      <Variable ref="contact[120].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[121].position">
+      <Variable ref="contact[121].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[122].position">
+      <Variable ref="contact[122].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[123].position">
+      <Variable ref="contact[123].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[124].position">
+      <Variable ref="contact[124].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[125].position">
+      <Variable ref="contact[125].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[126].position">
+      <Variable ref="contact[126].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[127].position">
+      <Variable ref="contact[127].x" unit="m" />
+    </LinearDisplacement>
+    <LinearDisplacement name="contact[128].position">
+      <Variable ref="contact[128].x" unit="m" />
     </LinearDisplacement>
     <LinearDisplacement name="monitor[1].displacement">
       <Variable ref="monitor[1].w_y" unit="m" />
@@ -1007,6 +2159,1542 @@
       </Force>
       <LinearDisplacement name="contact[32].lateral.displacement">
         <Variable ref="contact[32].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[33].vertical">
+      <Force name="contact[33].vertical.force">
+        <Variable ref="contact[33].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[33].vertical.displacement">
+        <Variable ref="contact[33].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[33].lateral">
+      <Force name="contact[33].lateral.force">
+        <Variable ref="contact[33].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[33].lateral.displacement">
+        <Variable ref="contact[33].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[34].vertical">
+      <Force name="contact[34].vertical.force">
+        <Variable ref="contact[34].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[34].vertical.displacement">
+        <Variable ref="contact[34].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[34].lateral">
+      <Force name="contact[34].lateral.force">
+        <Variable ref="contact[34].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[34].lateral.displacement">
+        <Variable ref="contact[34].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[35].vertical">
+      <Force name="contact[35].vertical.force">
+        <Variable ref="contact[35].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[35].vertical.displacement">
+        <Variable ref="contact[35].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[35].lateral">
+      <Force name="contact[35].lateral.force">
+        <Variable ref="contact[35].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[35].lateral.displacement">
+        <Variable ref="contact[35].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[36].vertical">
+      <Force name="contact[36].vertical.force">
+        <Variable ref="contact[36].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[36].vertical.displacement">
+        <Variable ref="contact[36].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[36].lateral">
+      <Force name="contact[36].lateral.force">
+        <Variable ref="contact[36].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[36].lateral.displacement">
+        <Variable ref="contact[36].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[37].vertical">
+      <Force name="contact[37].vertical.force">
+        <Variable ref="contact[37].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[37].vertical.displacement">
+        <Variable ref="contact[37].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[37].lateral">
+      <Force name="contact[37].lateral.force">
+        <Variable ref="contact[37].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[37].lateral.displacement">
+        <Variable ref="contact[37].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[38].vertical">
+      <Force name="contact[38].vertical.force">
+        <Variable ref="contact[38].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[38].vertical.displacement">
+        <Variable ref="contact[38].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[38].lateral">
+      <Force name="contact[38].lateral.force">
+        <Variable ref="contact[38].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[38].lateral.displacement">
+        <Variable ref="contact[38].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[39].vertical">
+      <Force name="contact[39].vertical.force">
+        <Variable ref="contact[39].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[39].vertical.displacement">
+        <Variable ref="contact[39].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[39].lateral">
+      <Force name="contact[39].lateral.force">
+        <Variable ref="contact[39].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[39].lateral.displacement">
+        <Variable ref="contact[39].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[40].vertical">
+      <Force name="contact[40].vertical.force">
+        <Variable ref="contact[40].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[40].vertical.displacement">
+        <Variable ref="contact[40].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[40].lateral">
+      <Force name="contact[40].lateral.force">
+        <Variable ref="contact[40].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[40].lateral.displacement">
+        <Variable ref="contact[40].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[41].vertical">
+      <Force name="contact[41].vertical.force">
+        <Variable ref="contact[41].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[41].vertical.displacement">
+        <Variable ref="contact[41].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[41].lateral">
+      <Force name="contact[41].lateral.force">
+        <Variable ref="contact[41].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[41].lateral.displacement">
+        <Variable ref="contact[41].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[42].vertical">
+      <Force name="contact[42].vertical.force">
+        <Variable ref="contact[42].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[42].vertical.displacement">
+        <Variable ref="contact[42].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[42].lateral">
+      <Force name="contact[42].lateral.force">
+        <Variable ref="contact[42].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[42].lateral.displacement">
+        <Variable ref="contact[42].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[43].vertical">
+      <Force name="contact[43].vertical.force">
+        <Variable ref="contact[43].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[43].vertical.displacement">
+        <Variable ref="contact[43].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[43].lateral">
+      <Force name="contact[43].lateral.force">
+        <Variable ref="contact[43].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[43].lateral.displacement">
+        <Variable ref="contact[43].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[44].vertical">
+      <Force name="contact[44].vertical.force">
+        <Variable ref="contact[44].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[44].vertical.displacement">
+        <Variable ref="contact[44].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[44].lateral">
+      <Force name="contact[44].lateral.force">
+        <Variable ref="contact[44].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[44].lateral.displacement">
+        <Variable ref="contact[44].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[45].vertical">
+      <Force name="contact[45].vertical.force">
+        <Variable ref="contact[45].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[45].vertical.displacement">
+        <Variable ref="contact[45].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[45].lateral">
+      <Force name="contact[45].lateral.force">
+        <Variable ref="contact[45].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[45].lateral.displacement">
+        <Variable ref="contact[45].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[46].vertical">
+      <Force name="contact[46].vertical.force">
+        <Variable ref="contact[46].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[46].vertical.displacement">
+        <Variable ref="contact[46].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[46].lateral">
+      <Force name="contact[46].lateral.force">
+        <Variable ref="contact[46].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[46].lateral.displacement">
+        <Variable ref="contact[46].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[47].vertical">
+      <Force name="contact[47].vertical.force">
+        <Variable ref="contact[47].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[47].vertical.displacement">
+        <Variable ref="contact[47].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[47].lateral">
+      <Force name="contact[47].lateral.force">
+        <Variable ref="contact[47].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[47].lateral.displacement">
+        <Variable ref="contact[47].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[48].vertical">
+      <Force name="contact[48].vertical.force">
+        <Variable ref="contact[48].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[48].vertical.displacement">
+        <Variable ref="contact[48].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[48].lateral">
+      <Force name="contact[48].lateral.force">
+        <Variable ref="contact[48].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[48].lateral.displacement">
+        <Variable ref="contact[48].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[49].vertical">
+      <Force name="contact[49].vertical.force">
+        <Variable ref="contact[49].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[49].vertical.displacement">
+        <Variable ref="contact[49].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[49].lateral">
+      <Force name="contact[49].lateral.force">
+        <Variable ref="contact[49].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[49].lateral.displacement">
+        <Variable ref="contact[49].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[50].vertical">
+      <Force name="contact[50].vertical.force">
+        <Variable ref="contact[50].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[50].vertical.displacement">
+        <Variable ref="contact[50].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[50].lateral">
+      <Force name="contact[50].lateral.force">
+        <Variable ref="contact[50].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[50].lateral.displacement">
+        <Variable ref="contact[50].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[51].vertical">
+      <Force name="contact[51].vertical.force">
+        <Variable ref="contact[51].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[51].vertical.displacement">
+        <Variable ref="contact[51].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[51].lateral">
+      <Force name="contact[51].lateral.force">
+        <Variable ref="contact[51].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[51].lateral.displacement">
+        <Variable ref="contact[51].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[52].vertical">
+      <Force name="contact[52].vertical.force">
+        <Variable ref="contact[52].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[52].vertical.displacement">
+        <Variable ref="contact[52].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[52].lateral">
+      <Force name="contact[52].lateral.force">
+        <Variable ref="contact[52].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[52].lateral.displacement">
+        <Variable ref="contact[52].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[53].vertical">
+      <Force name="contact[53].vertical.force">
+        <Variable ref="contact[53].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[53].vertical.displacement">
+        <Variable ref="contact[53].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[53].lateral">
+      <Force name="contact[53].lateral.force">
+        <Variable ref="contact[53].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[53].lateral.displacement">
+        <Variable ref="contact[53].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[54].vertical">
+      <Force name="contact[54].vertical.force">
+        <Variable ref="contact[54].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[54].vertical.displacement">
+        <Variable ref="contact[54].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[54].lateral">
+      <Force name="contact[54].lateral.force">
+        <Variable ref="contact[54].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[54].lateral.displacement">
+        <Variable ref="contact[54].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[55].vertical">
+      <Force name="contact[55].vertical.force">
+        <Variable ref="contact[55].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[55].vertical.displacement">
+        <Variable ref="contact[55].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[55].lateral">
+      <Force name="contact[55].lateral.force">
+        <Variable ref="contact[55].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[55].lateral.displacement">
+        <Variable ref="contact[55].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[56].vertical">
+      <Force name="contact[56].vertical.force">
+        <Variable ref="contact[56].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[56].vertical.displacement">
+        <Variable ref="contact[56].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[56].lateral">
+      <Force name="contact[56].lateral.force">
+        <Variable ref="contact[56].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[56].lateral.displacement">
+        <Variable ref="contact[56].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[57].vertical">
+      <Force name="contact[57].vertical.force">
+        <Variable ref="contact[57].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[57].vertical.displacement">
+        <Variable ref="contact[57].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[57].lateral">
+      <Force name="contact[57].lateral.force">
+        <Variable ref="contact[57].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[57].lateral.displacement">
+        <Variable ref="contact[57].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[58].vertical">
+      <Force name="contact[58].vertical.force">
+        <Variable ref="contact[58].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[58].vertical.displacement">
+        <Variable ref="contact[58].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[58].lateral">
+      <Force name="contact[58].lateral.force">
+        <Variable ref="contact[58].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[58].lateral.displacement">
+        <Variable ref="contact[58].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[59].vertical">
+      <Force name="contact[59].vertical.force">
+        <Variable ref="contact[59].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[59].vertical.displacement">
+        <Variable ref="contact[59].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[59].lateral">
+      <Force name="contact[59].lateral.force">
+        <Variable ref="contact[59].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[59].lateral.displacement">
+        <Variable ref="contact[59].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[60].vertical">
+      <Force name="contact[60].vertical.force">
+        <Variable ref="contact[60].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[60].vertical.displacement">
+        <Variable ref="contact[60].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[60].lateral">
+      <Force name="contact[60].lateral.force">
+        <Variable ref="contact[60].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[60].lateral.displacement">
+        <Variable ref="contact[60].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[61].vertical">
+      <Force name="contact[61].vertical.force">
+        <Variable ref="contact[61].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[61].vertical.displacement">
+        <Variable ref="contact[61].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[61].lateral">
+      <Force name="contact[61].lateral.force">
+        <Variable ref="contact[61].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[61].lateral.displacement">
+        <Variable ref="contact[61].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[62].vertical">
+      <Force name="contact[62].vertical.force">
+        <Variable ref="contact[62].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[62].vertical.displacement">
+        <Variable ref="contact[62].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[62].lateral">
+      <Force name="contact[62].lateral.force">
+        <Variable ref="contact[62].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[62].lateral.displacement">
+        <Variable ref="contact[62].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[63].vertical">
+      <Force name="contact[63].vertical.force">
+        <Variable ref="contact[63].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[63].vertical.displacement">
+        <Variable ref="contact[63].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[63].lateral">
+      <Force name="contact[63].lateral.force">
+        <Variable ref="contact[63].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[63].lateral.displacement">
+        <Variable ref="contact[63].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[64].vertical">
+      <Force name="contact[64].vertical.force">
+        <Variable ref="contact[64].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[64].vertical.displacement">
+        <Variable ref="contact[64].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[64].lateral">
+      <Force name="contact[64].lateral.force">
+        <Variable ref="contact[64].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[64].lateral.displacement">
+        <Variable ref="contact[64].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[65].vertical">
+      <Force name="contact[65].vertical.force">
+        <Variable ref="contact[65].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[65].vertical.displacement">
+        <Variable ref="contact[65].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[65].lateral">
+      <Force name="contact[65].lateral.force">
+        <Variable ref="contact[65].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[65].lateral.displacement">
+        <Variable ref="contact[65].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[66].vertical">
+      <Force name="contact[66].vertical.force">
+        <Variable ref="contact[66].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[66].vertical.displacement">
+        <Variable ref="contact[66].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[66].lateral">
+      <Force name="contact[66].lateral.force">
+        <Variable ref="contact[66].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[66].lateral.displacement">
+        <Variable ref="contact[66].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[67].vertical">
+      <Force name="contact[67].vertical.force">
+        <Variable ref="contact[67].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[67].vertical.displacement">
+        <Variable ref="contact[67].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[67].lateral">
+      <Force name="contact[67].lateral.force">
+        <Variable ref="contact[67].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[67].lateral.displacement">
+        <Variable ref="contact[67].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[68].vertical">
+      <Force name="contact[68].vertical.force">
+        <Variable ref="contact[68].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[68].vertical.displacement">
+        <Variable ref="contact[68].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[68].lateral">
+      <Force name="contact[68].lateral.force">
+        <Variable ref="contact[68].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[68].lateral.displacement">
+        <Variable ref="contact[68].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[69].vertical">
+      <Force name="contact[69].vertical.force">
+        <Variable ref="contact[69].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[69].vertical.displacement">
+        <Variable ref="contact[69].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[69].lateral">
+      <Force name="contact[69].lateral.force">
+        <Variable ref="contact[69].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[69].lateral.displacement">
+        <Variable ref="contact[69].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[70].vertical">
+      <Force name="contact[70].vertical.force">
+        <Variable ref="contact[70].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[70].vertical.displacement">
+        <Variable ref="contact[70].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[70].lateral">
+      <Force name="contact[70].lateral.force">
+        <Variable ref="contact[70].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[70].lateral.displacement">
+        <Variable ref="contact[70].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[71].vertical">
+      <Force name="contact[71].vertical.force">
+        <Variable ref="contact[71].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[71].vertical.displacement">
+        <Variable ref="contact[71].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[71].lateral">
+      <Force name="contact[71].lateral.force">
+        <Variable ref="contact[71].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[71].lateral.displacement">
+        <Variable ref="contact[71].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[72].vertical">
+      <Force name="contact[72].vertical.force">
+        <Variable ref="contact[72].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[72].vertical.displacement">
+        <Variable ref="contact[72].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[72].lateral">
+      <Force name="contact[72].lateral.force">
+        <Variable ref="contact[72].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[72].lateral.displacement">
+        <Variable ref="contact[72].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[73].vertical">
+      <Force name="contact[73].vertical.force">
+        <Variable ref="contact[73].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[73].vertical.displacement">
+        <Variable ref="contact[73].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[73].lateral">
+      <Force name="contact[73].lateral.force">
+        <Variable ref="contact[73].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[73].lateral.displacement">
+        <Variable ref="contact[73].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[74].vertical">
+      <Force name="contact[74].vertical.force">
+        <Variable ref="contact[74].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[74].vertical.displacement">
+        <Variable ref="contact[74].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[74].lateral">
+      <Force name="contact[74].lateral.force">
+        <Variable ref="contact[74].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[74].lateral.displacement">
+        <Variable ref="contact[74].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[75].vertical">
+      <Force name="contact[75].vertical.force">
+        <Variable ref="contact[75].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[75].vertical.displacement">
+        <Variable ref="contact[75].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[75].lateral">
+      <Force name="contact[75].lateral.force">
+        <Variable ref="contact[75].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[75].lateral.displacement">
+        <Variable ref="contact[75].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[76].vertical">
+      <Force name="contact[76].vertical.force">
+        <Variable ref="contact[76].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[76].vertical.displacement">
+        <Variable ref="contact[76].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[76].lateral">
+      <Force name="contact[76].lateral.force">
+        <Variable ref="contact[76].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[76].lateral.displacement">
+        <Variable ref="contact[76].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[77].vertical">
+      <Force name="contact[77].vertical.force">
+        <Variable ref="contact[77].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[77].vertical.displacement">
+        <Variable ref="contact[77].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[77].lateral">
+      <Force name="contact[77].lateral.force">
+        <Variable ref="contact[77].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[77].lateral.displacement">
+        <Variable ref="contact[77].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[78].vertical">
+      <Force name="contact[78].vertical.force">
+        <Variable ref="contact[78].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[78].vertical.displacement">
+        <Variable ref="contact[78].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[78].lateral">
+      <Force name="contact[78].lateral.force">
+        <Variable ref="contact[78].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[78].lateral.displacement">
+        <Variable ref="contact[78].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[79].vertical">
+      <Force name="contact[79].vertical.force">
+        <Variable ref="contact[79].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[79].vertical.displacement">
+        <Variable ref="contact[79].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[79].lateral">
+      <Force name="contact[79].lateral.force">
+        <Variable ref="contact[79].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[79].lateral.displacement">
+        <Variable ref="contact[79].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[80].vertical">
+      <Force name="contact[80].vertical.force">
+        <Variable ref="contact[80].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[80].vertical.displacement">
+        <Variable ref="contact[80].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[80].lateral">
+      <Force name="contact[80].lateral.force">
+        <Variable ref="contact[80].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[80].lateral.displacement">
+        <Variable ref="contact[80].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[81].vertical">
+      <Force name="contact[81].vertical.force">
+        <Variable ref="contact[81].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[81].vertical.displacement">
+        <Variable ref="contact[81].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[81].lateral">
+      <Force name="contact[81].lateral.force">
+        <Variable ref="contact[81].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[81].lateral.displacement">
+        <Variable ref="contact[81].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[82].vertical">
+      <Force name="contact[82].vertical.force">
+        <Variable ref="contact[82].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[82].vertical.displacement">
+        <Variable ref="contact[82].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[82].lateral">
+      <Force name="contact[82].lateral.force">
+        <Variable ref="contact[82].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[82].lateral.displacement">
+        <Variable ref="contact[82].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[83].vertical">
+      <Force name="contact[83].vertical.force">
+        <Variable ref="contact[83].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[83].vertical.displacement">
+        <Variable ref="contact[83].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[83].lateral">
+      <Force name="contact[83].lateral.force">
+        <Variable ref="contact[83].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[83].lateral.displacement">
+        <Variable ref="contact[83].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[84].vertical">
+      <Force name="contact[84].vertical.force">
+        <Variable ref="contact[84].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[84].vertical.displacement">
+        <Variable ref="contact[84].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[84].lateral">
+      <Force name="contact[84].lateral.force">
+        <Variable ref="contact[84].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[84].lateral.displacement">
+        <Variable ref="contact[84].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[85].vertical">
+      <Force name="contact[85].vertical.force">
+        <Variable ref="contact[85].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[85].vertical.displacement">
+        <Variable ref="contact[85].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[85].lateral">
+      <Force name="contact[85].lateral.force">
+        <Variable ref="contact[85].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[85].lateral.displacement">
+        <Variable ref="contact[85].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[86].vertical">
+      <Force name="contact[86].vertical.force">
+        <Variable ref="contact[86].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[86].vertical.displacement">
+        <Variable ref="contact[86].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[86].lateral">
+      <Force name="contact[86].lateral.force">
+        <Variable ref="contact[86].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[86].lateral.displacement">
+        <Variable ref="contact[86].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[87].vertical">
+      <Force name="contact[87].vertical.force">
+        <Variable ref="contact[87].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[87].vertical.displacement">
+        <Variable ref="contact[87].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[87].lateral">
+      <Force name="contact[87].lateral.force">
+        <Variable ref="contact[87].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[87].lateral.displacement">
+        <Variable ref="contact[87].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[88].vertical">
+      <Force name="contact[88].vertical.force">
+        <Variable ref="contact[88].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[88].vertical.displacement">
+        <Variable ref="contact[88].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[88].lateral">
+      <Force name="contact[88].lateral.force">
+        <Variable ref="contact[88].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[88].lateral.displacement">
+        <Variable ref="contact[88].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[89].vertical">
+      <Force name="contact[89].vertical.force">
+        <Variable ref="contact[89].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[89].vertical.displacement">
+        <Variable ref="contact[89].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[89].lateral">
+      <Force name="contact[89].lateral.force">
+        <Variable ref="contact[89].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[89].lateral.displacement">
+        <Variable ref="contact[89].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[90].vertical">
+      <Force name="contact[90].vertical.force">
+        <Variable ref="contact[90].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[90].vertical.displacement">
+        <Variable ref="contact[90].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[90].lateral">
+      <Force name="contact[90].lateral.force">
+        <Variable ref="contact[90].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[90].lateral.displacement">
+        <Variable ref="contact[90].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[91].vertical">
+      <Force name="contact[91].vertical.force">
+        <Variable ref="contact[91].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[91].vertical.displacement">
+        <Variable ref="contact[91].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[91].lateral">
+      <Force name="contact[91].lateral.force">
+        <Variable ref="contact[91].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[91].lateral.displacement">
+        <Variable ref="contact[91].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[92].vertical">
+      <Force name="contact[92].vertical.force">
+        <Variable ref="contact[92].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[92].vertical.displacement">
+        <Variable ref="contact[92].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[92].lateral">
+      <Force name="contact[92].lateral.force">
+        <Variable ref="contact[92].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[92].lateral.displacement">
+        <Variable ref="contact[92].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[93].vertical">
+      <Force name="contact[93].vertical.force">
+        <Variable ref="contact[93].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[93].vertical.displacement">
+        <Variable ref="contact[93].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[93].lateral">
+      <Force name="contact[93].lateral.force">
+        <Variable ref="contact[93].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[93].lateral.displacement">
+        <Variable ref="contact[93].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[94].vertical">
+      <Force name="contact[94].vertical.force">
+        <Variable ref="contact[94].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[94].vertical.displacement">
+        <Variable ref="contact[94].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[94].lateral">
+      <Force name="contact[94].lateral.force">
+        <Variable ref="contact[94].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[94].lateral.displacement">
+        <Variable ref="contact[94].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[95].vertical">
+      <Force name="contact[95].vertical.force">
+        <Variable ref="contact[95].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[95].vertical.displacement">
+        <Variable ref="contact[95].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[95].lateral">
+      <Force name="contact[95].lateral.force">
+        <Variable ref="contact[95].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[95].lateral.displacement">
+        <Variable ref="contact[95].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[96].vertical">
+      <Force name="contact[96].vertical.force">
+        <Variable ref="contact[96].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[96].vertical.displacement">
+        <Variable ref="contact[96].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[96].lateral">
+      <Force name="contact[96].lateral.force">
+        <Variable ref="contact[96].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[96].lateral.displacement">
+        <Variable ref="contact[96].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[97].vertical">
+      <Force name="contact[97].vertical.force">
+        <Variable ref="contact[97].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[97].vertical.displacement">
+        <Variable ref="contact[97].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[97].lateral">
+      <Force name="contact[97].lateral.force">
+        <Variable ref="contact[97].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[97].lateral.displacement">
+        <Variable ref="contact[97].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[98].vertical">
+      <Force name="contact[98].vertical.force">
+        <Variable ref="contact[98].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[98].vertical.displacement">
+        <Variable ref="contact[98].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[98].lateral">
+      <Force name="contact[98].lateral.force">
+        <Variable ref="contact[98].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[98].lateral.displacement">
+        <Variable ref="contact[98].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[99].vertical">
+      <Force name="contact[99].vertical.force">
+        <Variable ref="contact[99].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[99].vertical.displacement">
+        <Variable ref="contact[99].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[99].lateral">
+      <Force name="contact[99].lateral.force">
+        <Variable ref="contact[99].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[99].lateral.displacement">
+        <Variable ref="contact[99].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[100].vertical">
+      <Force name="contact[100].vertical.force">
+        <Variable ref="contact[100].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[100].vertical.displacement">
+        <Variable ref="contact[100].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[100].lateral">
+      <Force name="contact[100].lateral.force">
+        <Variable ref="contact[100].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[100].lateral.displacement">
+        <Variable ref="contact[100].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[101].vertical">
+      <Force name="contact[101].vertical.force">
+        <Variable ref="contact[101].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[101].vertical.displacement">
+        <Variable ref="contact[101].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[101].lateral">
+      <Force name="contact[101].lateral.force">
+        <Variable ref="contact[101].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[101].lateral.displacement">
+        <Variable ref="contact[101].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[102].vertical">
+      <Force name="contact[102].vertical.force">
+        <Variable ref="contact[102].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[102].vertical.displacement">
+        <Variable ref="contact[102].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[102].lateral">
+      <Force name="contact[102].lateral.force">
+        <Variable ref="contact[102].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[102].lateral.displacement">
+        <Variable ref="contact[102].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[103].vertical">
+      <Force name="contact[103].vertical.force">
+        <Variable ref="contact[103].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[103].vertical.displacement">
+        <Variable ref="contact[103].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[103].lateral">
+      <Force name="contact[103].lateral.force">
+        <Variable ref="contact[103].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[103].lateral.displacement">
+        <Variable ref="contact[103].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[104].vertical">
+      <Force name="contact[104].vertical.force">
+        <Variable ref="contact[104].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[104].vertical.displacement">
+        <Variable ref="contact[104].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[104].lateral">
+      <Force name="contact[104].lateral.force">
+        <Variable ref="contact[104].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[104].lateral.displacement">
+        <Variable ref="contact[104].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[105].vertical">
+      <Force name="contact[105].vertical.force">
+        <Variable ref="contact[105].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[105].vertical.displacement">
+        <Variable ref="contact[105].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[105].lateral">
+      <Force name="contact[105].lateral.force">
+        <Variable ref="contact[105].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[105].lateral.displacement">
+        <Variable ref="contact[105].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[106].vertical">
+      <Force name="contact[106].vertical.force">
+        <Variable ref="contact[106].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[106].vertical.displacement">
+        <Variable ref="contact[106].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[106].lateral">
+      <Force name="contact[106].lateral.force">
+        <Variable ref="contact[106].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[106].lateral.displacement">
+        <Variable ref="contact[106].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[107].vertical">
+      <Force name="contact[107].vertical.force">
+        <Variable ref="contact[107].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[107].vertical.displacement">
+        <Variable ref="contact[107].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[107].lateral">
+      <Force name="contact[107].lateral.force">
+        <Variable ref="contact[107].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[107].lateral.displacement">
+        <Variable ref="contact[107].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[108].vertical">
+      <Force name="contact[108].vertical.force">
+        <Variable ref="contact[108].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[108].vertical.displacement">
+        <Variable ref="contact[108].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[108].lateral">
+      <Force name="contact[108].lateral.force">
+        <Variable ref="contact[108].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[108].lateral.displacement">
+        <Variable ref="contact[108].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[109].vertical">
+      <Force name="contact[109].vertical.force">
+        <Variable ref="contact[109].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[109].vertical.displacement">
+        <Variable ref="contact[109].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[109].lateral">
+      <Force name="contact[109].lateral.force">
+        <Variable ref="contact[109].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[109].lateral.displacement">
+        <Variable ref="contact[109].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[110].vertical">
+      <Force name="contact[110].vertical.force">
+        <Variable ref="contact[110].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[110].vertical.displacement">
+        <Variable ref="contact[110].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[110].lateral">
+      <Force name="contact[110].lateral.force">
+        <Variable ref="contact[110].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[110].lateral.displacement">
+        <Variable ref="contact[110].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[111].vertical">
+      <Force name="contact[111].vertical.force">
+        <Variable ref="contact[111].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[111].vertical.displacement">
+        <Variable ref="contact[111].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[111].lateral">
+      <Force name="contact[111].lateral.force">
+        <Variable ref="contact[111].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[111].lateral.displacement">
+        <Variable ref="contact[111].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[112].vertical">
+      <Force name="contact[112].vertical.force">
+        <Variable ref="contact[112].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[112].vertical.displacement">
+        <Variable ref="contact[112].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[112].lateral">
+      <Force name="contact[112].lateral.force">
+        <Variable ref="contact[112].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[112].lateral.displacement">
+        <Variable ref="contact[112].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[113].vertical">
+      <Force name="contact[113].vertical.force">
+        <Variable ref="contact[113].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[113].vertical.displacement">
+        <Variable ref="contact[113].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[113].lateral">
+      <Force name="contact[113].lateral.force">
+        <Variable ref="contact[113].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[113].lateral.displacement">
+        <Variable ref="contact[113].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[114].vertical">
+      <Force name="contact[114].vertical.force">
+        <Variable ref="contact[114].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[114].vertical.displacement">
+        <Variable ref="contact[114].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[114].lateral">
+      <Force name="contact[114].lateral.force">
+        <Variable ref="contact[114].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[114].lateral.displacement">
+        <Variable ref="contact[114].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[115].vertical">
+      <Force name="contact[115].vertical.force">
+        <Variable ref="contact[115].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[115].vertical.displacement">
+        <Variable ref="contact[115].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[115].lateral">
+      <Force name="contact[115].lateral.force">
+        <Variable ref="contact[115].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[115].lateral.displacement">
+        <Variable ref="contact[115].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[116].vertical">
+      <Force name="contact[116].vertical.force">
+        <Variable ref="contact[116].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[116].vertical.displacement">
+        <Variable ref="contact[116].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[116].lateral">
+      <Force name="contact[116].lateral.force">
+        <Variable ref="contact[116].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[116].lateral.displacement">
+        <Variable ref="contact[116].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[117].vertical">
+      <Force name="contact[117].vertical.force">
+        <Variable ref="contact[117].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[117].vertical.displacement">
+        <Variable ref="contact[117].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[117].lateral">
+      <Force name="contact[117].lateral.force">
+        <Variable ref="contact[117].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[117].lateral.displacement">
+        <Variable ref="contact[117].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[118].vertical">
+      <Force name="contact[118].vertical.force">
+        <Variable ref="contact[118].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[118].vertical.displacement">
+        <Variable ref="contact[118].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[118].lateral">
+      <Force name="contact[118].lateral.force">
+        <Variable ref="contact[118].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[118].lateral.displacement">
+        <Variable ref="contact[118].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[119].vertical">
+      <Force name="contact[119].vertical.force">
+        <Variable ref="contact[119].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[119].vertical.displacement">
+        <Variable ref="contact[119].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[119].lateral">
+      <Force name="contact[119].lateral.force">
+        <Variable ref="contact[119].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[119].lateral.displacement">
+        <Variable ref="contact[119].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[120].vertical">
+      <Force name="contact[120].vertical.force">
+        <Variable ref="contact[120].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[120].vertical.displacement">
+        <Variable ref="contact[120].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[120].lateral">
+      <Force name="contact[120].lateral.force">
+        <Variable ref="contact[120].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[120].lateral.displacement">
+        <Variable ref="contact[120].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[121].vertical">
+      <Force name="contact[121].vertical.force">
+        <Variable ref="contact[121].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[121].vertical.displacement">
+        <Variable ref="contact[121].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[121].lateral">
+      <Force name="contact[121].lateral.force">
+        <Variable ref="contact[121].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[121].lateral.displacement">
+        <Variable ref="contact[121].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[122].vertical">
+      <Force name="contact[122].vertical.force">
+        <Variable ref="contact[122].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[122].vertical.displacement">
+        <Variable ref="contact[122].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[122].lateral">
+      <Force name="contact[122].lateral.force">
+        <Variable ref="contact[122].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[122].lateral.displacement">
+        <Variable ref="contact[122].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[123].vertical">
+      <Force name="contact[123].vertical.force">
+        <Variable ref="contact[123].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[123].vertical.displacement">
+        <Variable ref="contact[123].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[123].lateral">
+      <Force name="contact[123].lateral.force">
+        <Variable ref="contact[123].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[123].lateral.displacement">
+        <Variable ref="contact[123].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[124].vertical">
+      <Force name="contact[124].vertical.force">
+        <Variable ref="contact[124].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[124].vertical.displacement">
+        <Variable ref="contact[124].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[124].lateral">
+      <Force name="contact[124].lateral.force">
+        <Variable ref="contact[124].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[124].lateral.displacement">
+        <Variable ref="contact[124].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[125].vertical">
+      <Force name="contact[125].vertical.force">
+        <Variable ref="contact[125].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[125].vertical.displacement">
+        <Variable ref="contact[125].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[125].lateral">
+      <Force name="contact[125].lateral.force">
+        <Variable ref="contact[125].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[125].lateral.displacement">
+        <Variable ref="contact[125].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[126].vertical">
+      <Force name="contact[126].vertical.force">
+        <Variable ref="contact[126].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[126].vertical.displacement">
+        <Variable ref="contact[126].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[126].lateral">
+      <Force name="contact[126].lateral.force">
+        <Variable ref="contact[126].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[126].lateral.displacement">
+        <Variable ref="contact[126].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[127].vertical">
+      <Force name="contact[127].vertical.force">
+        <Variable ref="contact[127].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[127].vertical.displacement">
+        <Variable ref="contact[127].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[127].lateral">
+      <Force name="contact[127].lateral.force">
+        <Variable ref="contact[127].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[127].lateral.displacement">
+        <Variable ref="contact[127].y" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[128].vertical">
+      <Force name="contact[128].vertical.force">
+        <Variable ref="contact[128].Fz" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[128].vertical.displacement">
+        <Variable ref="contact[128].z" unit="m" />
+      </LinearDisplacement>
+    </LinearMechanicalQuasiPort>
+    <LinearMechanicalQuasiPort name="contact[128].lateral">
+      <Force name="contact[128].lateral.force">
+        <Variable ref="contact[128].Fy" unit="N" />
+      </Force>
+      <LinearDisplacement name="contact[128].lateral.displacement">
+        <Variable ref="contact[128].y" unit="m" />
       </LinearDisplacement>
     </LinearMechanicalQuasiPort>
   </VariableGroups>

@@ -36,7 +36,7 @@ def case_ssp(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def two_way_ssp(tmp_path_factory):
-    """Two 4-car trains crossing on tracks 1 and 2: all 32 contacts, both directions."""
+    """Two 8-car trains crossing on tracks 1 and 2: contacts 1..64 of 128, both directions."""
     out = tmp_path_factory.mktemp("ssp") / "two-way.ssp"
     return ssp.export_ssp("two-way", out), out
 
@@ -97,7 +97,7 @@ def test_components_connectors_and_connections_are_the_masters(two_way_ssp):
     root = _ssd(path)
     comps = root.findall(".//ssd:Component", NS)
     assert [c.get("name") for c in comps] == ["tunnel"] + [ssp.component_name(cp.label) for cp in p.cars]
-    assert len(p.cars) == 8 and sum(len(cp.contacts) for cp in p.cars) == 32
+    assert len(p.cars) == 16 and sum(len(cp.contacts) for cp in p.cars) == 64
     expected = set()
     for cp in p.cars:
         name = ssp.component_name(cp.label)
@@ -107,7 +107,7 @@ def test_components_connectors_and_connections_are_the_masters(two_way_ssp):
                 expected.add((name, w, "tunnel", c) if s.driven_by == ports.VEHICLE else ("tunnel", c, name, w))
     got = [(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
            for c in root.iterfind(".//ssd:Connection", NS)]
-    assert len(got) == len(set(got)) == 32 * 8
+    assert len(got) == len(set(got)) == 64 * 8
     assert set(got) == expected
     # every connector with its modelDescription's causality and unit
     mds = {"SftTunnel": read_model_description(str(ROOT / "dist" / "SftTunnel.fmu")),

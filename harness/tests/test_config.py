@@ -93,8 +93,8 @@ entry_time = 2.0
 
 
 def test_too_many_wheels_for_the_tunnel(tmp_path):
-    cfg = _cfg(tmp_path, 'preset = "rigid"\n[[trains]]\ncars = 9\n')
-    with pytest.raises(ConfigError, match="36 wheels in all, but the tunnel has 32 contacts"):
+    cfg = _cfg(tmp_path, 'preset = "rigid"\n[[trains]]\ncars = 33\n')
+    with pytest.raises(ConfigError, match="132 wheels in all, but the tunnel has 128 contacts"):
         run.plan(cfg)
 
 
@@ -149,7 +149,7 @@ def test_every_preset_plans_against_the_real_fmus(tunnel_fmu):
         if name != "rigid":
             assert p.tunnel_md.modelName == "SftTunnel", name
     two = run.plan(config.load_config("two-way"))
-    assert sorted(j for cp in two.cars for j in cp.contacts) == list(range(1, 33))
+    assert sorted(j for cp in two.cars for j in cp.contacts) == list(range(1, 65))
     assert {cp.track for cp in two.cars} == {1, 2}
     lc8 = run.plan(config.load_config("lc8"))
     assert lc8.tunnel_parameters["waves.type"] == 1 and lc8.length == 1000.0

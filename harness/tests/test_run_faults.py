@@ -215,7 +215,7 @@ def test_a_train_of_a_hundred_million_cars_is_refused_before_it_is_built(tmp_pat
     start = time.perf_counter()
     assert cli.main(["run", str(cfg), "--out", str(tmp_path / "out"), "--quiet"]) == 2
     assert time.perf_counter() - start < 10
-    assert "400000000 wheels in all, but the tunnel has 32 contacts" in _one_line_failure(capsys)
+    assert "400000000 wheels in all, but the tunnel has 128 contacts" in _one_line_failure(capsys)
 
 
 @pytest.mark.parametrize("key, value", [("[run]\ntail", "nan"), ("[run]\nstart_time", "inf"),
