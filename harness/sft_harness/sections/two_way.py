@@ -232,11 +232,11 @@ def build(ctx: Context) -> Section:
 def _intro(ref) -> str:
     return (
         "Preset two-way: an eastbound train on track 1 (e = +4 m, from x = 0) and a westbound one on track 2"
-        " (e = -4 m, from x = L) with one car or four cars each (8 + 8 cars would need 64 wheel contacts, the tunnel"
-        " has 32: docs/harness.md), in still water and in LC8 (H 4.5 m, T 12 s beam sea + 1.5 m/s), at 50 and 100"
+        " (e = -4 m, from x = L) with one, four or eight cars each (8 + 8: two full trains, 64 of the tunnel's 128"
+        " wheel contacts), in still water and in LC8 (H 4.5 m, T 12 s beam sea + 1.5 m/s), at 50 and 100"
         " m/s; the leading wheels meet at midspan (both enter at 25 s), at 3L/4 (the westbound train L/(2V) later),"
         " or the westbound train enters after the eastbound one has left. References: the eastbound train alone,"
-        " the 8-car train alone (the same 32 wheels as 4 + 4) and, for LC8, the tunnel without trains"
+        " the 8-car train alone (the same 32 wheels as 4 + 4, and each train of 8 + 8) and, for LC8, the tunnel without trains"
         + (" (`lc8-notrain`), whose midspan history is subtracted: the figures below are what the trains add."
            if ref is not None else " (not in this run: the LC8 figures are from the start, waves included).")
         + " Twist is + when the +y side (track 1) rises.")
@@ -400,8 +400,9 @@ def _figures(sec: Section, fd: Path, cases: list[TwoWayCase], ref) -> None:
                "Midspan heave and twist due to the trains at 100 m/s: one train alone (black), two trains meeting at"
                " midspan (red), at 3L/4 (blue) and one after the other (green); in LC8 the run without trains is"
                " subtracted.")
-    # the 8-car train runs alone only (the reference for 4 + 4): no bars to compare
-    paired = [x for x in cases if x.cars != 8]
+    # a train size that runs alone only (as the 8-car train did before 8 + 8) has no bars to compare
+    crossed = {(x.env, x.cars, x.speed) for x in cases if x.timing != "alone"}
+    paired = [x for x in cases if (x.env, x.cars, x.speed) in crossed]
     sec.figure(_bars(fd / "two_way_tunnel.png", paired,
                      [("heave_down", "largest downward heave [mm]", 1e3), ("twist", "largest |twist| [µrad]", 1e6)],
                      "Midspan heave and twist due to the trains, per timing"),

@@ -1,6 +1,6 @@
 //! Wall time per simulated second of the tunnel FMU against the number of contacts on
-//! the tunnel, through the whole FMI layer (inputs set and outputs read for every
-//! declared contact each step, as a master does).
+//! the tunnel, through the whole FMI layer: each step the inputs of the contacts in use
+//! are set and their rail outputs read, as a master does that connects only those.
 //!
 //! `cargo run --release -p sft-tunnel --example bench_contacts` (add `-- quick` for
 //! shorter runs). The tunnel is the thesis' 1 km tunnel in load case 8 (H 4.5 m / T 12 s
@@ -40,12 +40,13 @@ fn run(active: usize, sim: f64) -> f64 {
     set_r(&mut inst, "current.speed", 1.5);
     set_r(&mut inst, "solver.max_substep", 0.005);
     let q = |k: usize, s: &str| vr(&format!("contact[{k}].{s}"));
-    let xs: Vec<u32> = (1..=n).map(|k| q(k, "x")).collect();
-    let ins: Vec<u32> = (1..=n).flat_map(|k| ["vx", "Fz", "Fy"].map(|s| q(k, s))).collect();
-    let outs: Vec<u32> = (1..=n).flat_map(|k| ["z", "vz", "y", "vy"].map(|s| q(k, s))).collect();
+    assert!(active <= n);
+    let xs: Vec<u32> = (1..=active).map(|k| q(k, "x")).collect();
+    let ins: Vec<u32> = (1..=active).flat_map(|k| ["vx", "Fz", "Fy"].map(|s| q(k, s))).collect();
+    let outs: Vec<u32> = (1..=active).flat_map(|k| ["z", "vz", "y", "vy"].map(|s| q(k, s))).collect();
     let (v, h) = (100.0, 0.005);
-    let x0: Vec<f64> = (0..n).map(|k| if k < active { 600.0 - 2.5 * k as f64 } else { -1.0 }).collect();
-    let other: Vec<f64> = (0..n).flat_map(|k| if k < active { [v, 1.6e5, 0.0] } else { [0.0; 3] }).collect();
+    let x0: Vec<f64> = (0..active).map(|k| 600.0 - 2.5 * k as f64).collect();
+    let other: Vec<f64> = (0..active).flat_map(|_| [v, 1.6e5, 0.0]).collect();
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.set_values(&xs, &x0).unwrap();
@@ -60,7 +61,7 @@ fn run(active: usize, sim: f64) -> f64 {
         inst.set_values(&ins, &other).unwrap();
         inst.do_step(k as f64 * h, h).unwrap();
         inst.get_values(&outs, &mut out).unwrap();
-        for xi in x.iter_mut().take(active) {
+        for xi in x.iter_mut() {
             *xi += v * h;
         }
     }

@@ -18,7 +18,7 @@ fn case() -> Case {
         held.push((format!("contact[{k}].Fz"), 1.5e5));
         held.push((format!("contact[{k}].Fy"), 1e4));
     }
-    let inputs = (1..=32).flat_map(|k| ["x", "vx", "Fz", "Fy"].map(|q| format!("contact[{k}].{q}"))).collect();
+    let inputs = (1..=sft_tunnel::fmu::CONTACTS).flat_map(|k| ["x", "vx", "Fz", "Fy"].map(|q| format!("contact[{k}].{q}"))).collect();
     Case {
         reals: &[("waves.height", 4.5), ("waves.period", 12.0), ("current.speed", 1.5)],
         integers: &[("waves.type", 1), ("contact[5].track", 2), ("contact[6].track", 2)],
