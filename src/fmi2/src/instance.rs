@@ -73,6 +73,11 @@ fn non_finite<'a>(
 /// parameter: after initialization and after every step it looks at all of
 /// them and refuses, naming the first (and counting the others).
 fn check_outputs_finite(table: &ModelTable, store: &Store, what: &str) -> Result<(), ModelError> {
+    // Inputs and parameters are finite (fmi2SetReal refuses others), so when every Real
+    // is, so is every output; only otherwise is the table searched for the culprit.
+    if store.all_reals_finite() {
+        return Ok(());
+    }
     let mut bad = non_finite(table, store, &[Causality::Output, Causality::CalculatedParameter]);
     let Some((v, x)) = bad.next() else { return Ok(()) };
     let more = match bad.count() {

@@ -202,6 +202,12 @@ impl Store {
     pub fn real(&self, v: RealVar) -> f64 {
         self.reals[v.0]
     }
+    /// Whether every Real of the store is finite: `x * 0` is 0 for a finite x and NaN
+    /// otherwise, summed in chunks the compiler vectorises. A pass over the values
+    /// themselves, far cheaper than one over the variable table.
+    pub fn all_reals_finite(&self) -> bool {
+        self.reals.chunks(8).all(|c| c.iter().fold(0.0, |a, x| a + x * 0.0) == 0.0)
+    }
     #[inline]
     pub fn set_real(&mut self, v: RealVar, x: f64) {
         self.reals[v.0] = x;
