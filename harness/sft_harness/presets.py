@@ -7,8 +7,9 @@ that others start from with ``preset = "NAME"``.
 - ``lc1`` ... ``lc8``: the environmental load cases of Table 6.1 on top of ``thesis``
   (regular beam-sea waves of Table 5.8, uniform currents).
 - ``train8``: ``thesis`` with the 8-car train (25 m per car, 200 m; Section 6.8).
-- ``two-way``: a 4-car train each way, on tracks 1 and 2 (32 wheels: the tunnel's
-  contacts; 8 cars each way would need 64).
+- ``two-way``: an 8-car train each way, on tracks 1 and 2 (64 of the tunnel's 128
+  contacts).
+- ``ice16``: one 16-car high-speed train (two coupled ICE 3 units, 64 wheels).
 - ``rigid``: one car over the rigid-track stand-in (no tunnel FMU needed).
 - ``yang-yau``: the moving sprung mass on a simply supported beam (Yang and Yau 1997):
   SftTunnel without cables, water or permanent loads, SftTrainCar's sprung-mass mode.
