@@ -239,7 +239,7 @@ def _place_cars(cfg: Config, length: float, checks, vehicle_mds, vparams, n_cont
     wheels = sum(tr.cars * n_w for tr, _, n_w in trains)
     if wheels > n_contacts:
         raise ConfigError(f"[[trains]]: {wheels} wheels in all, but the tunnel has"
-                          f" {n_contacts} contacts (interface.md: 4 wheels x 8 cars)")
+                          f" {n_contacts} contacts (its contact[k] ports, docs/interface.md)")
     window = cfg.comfort.window
     cars, next_contact = [], 1
     for tr, params, n_w in trains:
