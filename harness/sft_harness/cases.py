@@ -159,7 +159,7 @@ def read_case_config(path: Path) -> tuple[Config | None, float | None]:
     try:
         cfg = load_config(path)
     except ConfigError as e:
-        warnings.warn(f"{path}: {e}; the report shows this case without its configuration", stacklevel=2)
+        warnings.warn(f"{e}; the report shows this case without its configuration", stacklevel=2)
         return None, None
     return cfg, _resolved_length(path)
 

@@ -131,7 +131,9 @@ def test_each_case_carries_its_configuration_typed(vehicles, tmp_path):
     assert ml.tunnel_param("no.such.parameter", 1.5) == 1.5
     assert irr.length_m == 1000.0 and cm.tunnel_length(irr) == 1000.0
     assert irr.car.W_quality_az_centre == cm.value(irr, "car.W_quality_az_centre") is not None
-    # a case folder without (or with a damaged) config.toml: no configuration, no load case
+    # a case folder without config.toml: no configuration, no load case; a damaged one: the
+    # same, and said (never silently)
     assert casesmod.read_case_config(tmp_path / "config.toml") == (None, None)
     (tmp_path / "config.toml").write_text("[tunnel\n")
-    assert casesmod.read_case_config(tmp_path / "config.toml") == (None, None)
+    with pytest.warns(UserWarning, match="not valid TOML.*without its configuration"):
+        assert casesmod.read_case_config(tmp_path / "config.toml") == (None, None)
