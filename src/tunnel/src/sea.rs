@@ -258,31 +258,8 @@ impl Sea {
                 sin_dir: sin_b,
             });
         } else {
-            let dw = 2.0 * PI / p.waves_record_length;
-            let imax = (p.waves_cutoff_factor * omega_p / dw).ceil() as usize;
-            let mut rng = SplitMix64::new((p.waves_seed as i64 as u64) ^ SEED_SALT);
-            for i in 1..=imax {
-                let om = i as f64 * dw;
-                let s = if p.waves_type == WAVES_JONSWAP {
-                    jonswap(om, p.waves_height, omega_p, p.waves_gamma)
-                } else {
-                    pierson_moskowitz(om, p.waves_height, omega_p)
-                };
-                let phase = 2.0 * PI * rng.next_f64();
-                let k = wavenumber(om, g, d, fd);
-                let (ch, cv) = attenuation(k, z, d, fd);
-                sea.components.push(Component {
-                    amplitude: (2.0 * s * dw).sqrt(),
-                    omega: om,
-                    k,
-                    ch,
-                    cv,
-                    phase,
-                    kx: k * sea.cos_b,
-                    sin_dir: sin_b,
-                });
-            }
             debug_assert!(p.waves_type == WAVES_PIERSON_MOSKOWITZ || p.waves_type == WAVES_JONSWAP);
+            sea.push_irregular_components(p, omega_p, (g, d, z, fd));
             sea.spread_directions(p, beta);
         }
         // Components that reach the tunnel (oblique summation): velocity or acceleration
@@ -296,6 +273,43 @@ impl Sea {
             sea.build_tables();
         }
         sea
+    }
+
+    /// The components of an irregular sea (Pierson-Moskowitz or JONSWAP): one per frequency
+    /// line of the record, each with its random phase from `waves.seed`, in the mean
+    /// direction (`spread_directions` turns them after). `water` = (g, depth, z of the
+    /// axis, finite depth).
+    fn push_irregular_components(
+        &mut self,
+        p: &TunnelParams,
+        omega_p: f64,
+        water: (f64, f64, f64, bool),
+    ) {
+        let (g, d, z, fd) = water;
+        let dw = 2.0 * PI / p.waves_record_length;
+        let imax = (p.waves_cutoff_factor * omega_p / dw).ceil() as usize;
+        let mut rng = SplitMix64::new((p.waves_seed as i64 as u64) ^ SEED_SALT);
+        for i in 1..=imax {
+            let om = i as f64 * dw;
+            let s = if p.waves_type == WAVES_JONSWAP {
+                jonswap(om, p.waves_height, omega_p, p.waves_gamma)
+            } else {
+                pierson_moskowitz(om, p.waves_height, omega_p)
+            };
+            let phase = 2.0 * PI * rng.next_f64();
+            let k = wavenumber(om, g, d, fd);
+            let (ch, cv) = attenuation(k, z, d, fd);
+            self.components.push(Component {
+                amplitude: (2.0 * s * dw).sqrt(),
+                omega: om,
+                k,
+                ch,
+                cv,
+                phase,
+                kx: k * self.cos_b,
+                sin_dir: self.sin_b,
+            });
+        }
     }
 
     /// Gives every component its own direction from the spreading of `p` about the mean
